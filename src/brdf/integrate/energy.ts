@@ -1,0 +1,137 @@
+import type { GeometryModel } from '../models';
+import { ENERGY_LUT_SIZE, MIN_ROUGHNESS } from '../constants';
+import { alphaFromRoughness, splitSumQuadrature } from './splitSum';
+
+/**
+ * The directional-albedo table E(n.v, roughness) (F = 1, single scattering) used by the
+ * Kulla-Conty energy compensation, and the exact average of its interpolant.
+ *
+ * Axis for n.v: u = mu (1 + w) / (mu + w), w = U_WARP alpha, alpha = roughness^2 (maps [0, 1]
+ * onto [0, 1]). At low roughness E changes on the scale mu ~ alpha (G1 falls off only at extreme
+ * grazing), far finer than any uniform grid; in u that transition spans a good part of the axis,
+ * and for mu >> alpha, 1 - E ~ alpha / mu ~ 1 - u, so E is close to linear in u.
+ * Axis for roughness: y = (r - r_min) / (1 - r_min), nodes j / (N - 1), r_min = MIN_ROUGHNESS. E is bilinear in (u, r) between nodes (texel-centre
+ * addressing: the value a hardware filter gives a width-N texture at x / N + 0.5 / N).
+ *
+ * E and E_avg are defined by this table, not by per-call integrals, so the GLSL twin (which reads
+ * the same table) computes the same numbers; and E_avg is the exact integral of the interpolated
+ * E (closed form per segment), so the compensated lobe integrates to exactly 1 - E_table(v).
+ */
+export interface EnergyTable {
+  readonly size: number;
+  readonly geometry: GeometryModel;
+  /** E[j * size + i]: column i at u_i = i / (size - 1), row j at energyRowRoughness(j) */
+  readonly E: Float64Array;
+}
+
+
+
+/** Warp scale w = U_WARP alpha of the n.v axis (0.5 measured best of 0.1 to 1 for a 48-node table). */
+const U_WARP = 0.5;
+
+const tables = new Map<string, EnergyTable>();
+
+/** The energy table for a geometry model (computed once, then cached). */
+export function energyTable(geometry: GeometryModel, size = ENERGY_LUT_SIZE): EnergyTable {
+  const key = `${geometry}/${size}`;
+  let table = tables.get(key);
+  if (!table) {
+    table = buildEnergyTable(geometry, size);
+    tables.set(key, table);
+  }
+  return table;
+}
+
+/** The warped n.v coordinate of the table, u = mu (1 + w) / (mu + w), w = U_WARP alpha. */
+export function energyU(NdotV: number, alpha: number): number {
+  const mu = Math.min(1, Math.max(0, NdotV));
+  const w = alpha * U_WARP;
+  return (mu * (1 + w)) / (mu + w);
+}
+/** Inverse of energyU: mu = w u / (1 + w - u). */
+export function energyMu(u: number, alpha: number): number {
+  const w = alpha * U_WARP;
+  return (w * u) / (1 + w - u);
+}
+/** Roughness of table row j: MIN_ROUGHNESS to 1 in equal steps (both ends are nodes). */
+export function energyRowRoughness(j: number, size: number): number {
+  return MIN_ROUGHNESS + ((1 - MIN_ROUGHNESS) * j) / (size - 1);
+}
+/** The row coordinate in [0, 1] of a roughness (inverse of energyRowRoughness, clamped). */
+export function energyY(roughness: number): number {
+  return (Math.min(1, Math.max(MIN_ROUGHNESS, roughness)) - MIN_ROUGHNESS) / (1 - MIN_ROUGHNESS);
+}
+
+function buildEnergyTable(geometry: GeometryModel, size: number): EnergyTable {
+  const E = new Float64Array(size * size);
+  for (let j = 0; j < size; j++) {
+    const r = energyRowRoughness(j, size);
+    const alpha = alphaFromRoughness(r);
+    for (let i = 0; i < size; i++) {
+      const s = splitSumQuadrature(energyMu(i / (size - 1), alpha), r, { geometry });
+      E[j * size + i] = s.scale + s.bias;
+    }
+  }
+  return { size, geometry, E };
+}
+
+/** Position of x in [0, 1] on an n-node axis: the two nodes and the fraction, clamped to the edges. */
+function axis(x: number, n: number): [number, number, number] {
+  const p = Math.min(1, Math.max(0, x)) * (n - 1);
+  const i0 = Math.min(n - 2, Math.floor(p));
+  return [i0, i0 + 1, p - i0];
+}
+
+/** Row j0 and j1 blended at the roughness: the column values of E along u at that roughness. */
+function blendedRow(table: EnergyTable, roughness: number): Float64Array {
+  const n = table.size;
+  const [j0, j1, fy] = axis(energyY(roughness), n);
+  const row = new Float64Array(n);
+  for (let i = 0; i < n; i++) row[i] = table.E[j0 * n + i]! * (1 - fy) + table.E[j1 * n + i]! * fy;
+  return row;
+}
+
+/** E at (n.v, roughness): bilinear in (u, roughness) between nodes. */
+export function lookupEnergy(table: EnergyTable, NdotV: number, roughness: number): number {
+  const n = table.size;
+  const alpha = alphaFromRoughness(roughness);
+  const [i0, i1, fx] = axis(energyU(NdotV, alpha), n);
+  const [j0, j1, fy] = axis(energyY(roughness), n);
+  const e = table.E;
+  const top = e[j0 * n + i0]! * (1 - fx) + e[j0 * n + i1]! * fx;
+  const bottom = e[j1 * n + i0]! * (1 - fx) + e[j1 * n + i1]! * fx;
+  return top * (1 - fy) + bottom * fy;
+}
+
+/**
+ * 1 - E_avg at a roughness, E_avg = 2 integral_0^1 E_table(mu) mu dmu, computed from (1 - E)
+ * directly (no cancellation when E_avg -> 1). On segment i, 1 - E is linear in u:
+ * c + s u with u = (1 + w)(1 - w / (mu + w)), so (1 - E) mu = P mu + Q mu / (mu + w) with
+ * P = c + s (1 + w), Q = -s w (1 + w); and integral mu / (mu + w) = mu - w ln(mu + w).
+ */
+export function lookupEnergyLost(table: EnergyTable, roughness: number): number {
+  const n = table.size;
+  const alpha = alphaFromRoughness(roughness);
+  const w = alpha * U_WARP;
+  const row = blendedRow(table, roughness);
+  let sum = 0;
+  for (let i = 0; i + 1 < n; i++) {
+    const u0 = i / (n - 1);
+    const u1 = (i + 1) / (n - 1);
+    const l0 = 1 - row[i]!;
+    const l1 = 1 - row[i + 1]!;
+    const s = (l1 - l0) / (u1 - u0);
+    const c = l0 - s * u0;
+    const P = c + s * (1 + w);
+    const Q = -s * w * (1 + w);
+    const m0 = energyMu(u0, alpha);
+    const m1 = energyMu(u1, alpha);
+    sum += (P * (m1 * m1 - m0 * m0)) / 2 + Q * (m1 - m0 - w * Math.log((m1 + w) / (m0 + w)));
+  }
+  return 2 * sum;
+}
+
+/** E_avg of the table at a roughness (1 - lookupEnergyLost). */
+export function lookupEnergyAvg(table: EnergyTable, roughness: number): number {
+  return 1 - lookupEnergyLost(table, roughness);
+}

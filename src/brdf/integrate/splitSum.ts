@@ -1,0 +1,180 @@
+import type { GeometryModel, Model } from '../models';
+import { resolveModel } from '../models';
+import type { Vec3 } from '../vec3';
+import { dot, reflect } from '../vec3';
+import { MIN_ROUGHNESS, PI, TABLE_MIN_NDOTV } from '../constants';
+import { G_BY_MODEL } from '../geometry';
+import { G1_Smith } from '../G1_Smith';
+import { gaussLegendre } from './gaussLegendre';
+import { hammersley } from './hammersley';
+import { sampleGGX_NDF, sampleGGX_VNDF } from './samplers';
+
+/**
+ * The split-sum environment BRDF (Karis 2013, "Real Shading in Unreal Engine 4", eq. 8 and the
+ * IntegrateBRDF listing): with Schlick's F and F90 = 1,
+ *   integral f_spec cos dl = F0 * scale + bias,
+ *   scale = integral (1 - Fc) f/F cos dl,  bias = integral Fc f/F cos dl,  Fc = (1 - v.h)^5.
+ * scale + bias is the directional albedo with F = 1. The Fresnel split is Schlick's by
+ * definition; the model only chooses G (D is always GGX).
+ */
+export interface SplitSum {
+  scale: number;
+  bias: number;
+}
+
+/** alpha = max(roughness, MIN_ROUGHNESS)^2: the one place roughness becomes alpha. */
+export function alphaFromRoughness(roughness: number): number {
+  const r = Math.max(roughness, MIN_ROUGHNESS);
+  return r * r;
+}
+
+const PANEL_NODES = 16;
+const PHI_NODES = 16;
+
+/**
+ * Deterministic quadrature over the GGX half-vector distribution.
+ * Substituting t = sin^2 / (sin^2 + a^2 cos^2) for theta_h turns D(h) (n.h) dω_h into
+ * dt dφ / (2π) (the NDF sampling map, Walter et al. 2007 eq. 35), so the integrand becomes
+ * G (v.h) / (n.v n.h), smooth even at alpha = 1e-4. For each φ the horizon n.l = 0 is found in
+ * closed form, tan 2θ = -n.v / (sin θ_v cos φ), so no integrand is cut by a kink; t is split into
+ * panels geometric in 1 - t (where θ leaves the lobe), φ into panels around π/2 (where the
+ * horizon moves fastest at grazing). Symmetric in φ: [0, π] doubled.
+ */
+export function splitSumQuadrature(NdotV: number, roughness: number, model?: Model): SplitSum {
+  const G = G_BY_MODEL[resolveModel(model).geometry];
+  const mu = Math.min(1, Math.max(NdotV, TABLE_MIN_NDOTV));
+  const alpha = alphaFromRoughness(roughness);
+  const a2 = alpha * alpha;
+  const sinV = Math.sqrt(Math.max(0, 1 - mu * mu));
+  let scale = 0;
+  let bias = 0;
+  for (const [phi, wPhi] of phiNodes(mu)) {
+    const cosPhi = Math.cos(phi);
+    const thetaMax = (PI - Math.atan2(mu, sinV * cosPhi)) / 2;
+    const s2 = Math.sin(thetaMax) ** 2;
+    const tMax = s2 / (s2 + a2 * (1 - s2));
+    for (const [t, wT] of tNodes(tMax)) {
+      const cos2 = (1 - t) / (1 + (a2 - 1) * t);
+      const cosH = Math.sqrt(cos2);
+      const sinH = Math.sqrt(Math.max(0, 1 - cos2));
+      const VdotH = sinV * sinH * cosPhi + mu * cosH;
+      const NdotL = 2 * VdotH * cosH - mu;
+      if (NdotL <= 0 || VdotH <= 0) continue;
+      const w = (wPhi * wT * G(mu, NdotL, alpha) * VdotH) / (mu * cosH);
+      const x = 1 - VdotH;
+      const Fc = x * x * x * x * x;
+      scale += (1 - Fc) * w;
+      bias += Fc * w;
+    }
+  }
+  // (1 / 2π) dt dφ, doubled for the mirrored half of φ.
+  return { scale: scale / PI, bias: bias / PI };
+}
+
+function* tNodes(tMax: number): Generator<[number, number]> {
+  // Panels at 1 - t = 1, 0.1, 0.01, ... down to 1 - tMax.
+  const uMin = 1 - tMax;
+  const edges = [0];
+  for (let u = 0.1; u > uMin && u > 1e-14; u /= 10) edges.push(1 - u);
+  edges.push(tMax);
+  yield* panelNodes(edges, PANEL_NODES);
+}
+
+function* phiNodes(mu: number): Generator<[number, number]> {
+  const mid = PI / 2;
+  const edges = new Set<number>([0, mid, PI]);
+  for (let d = Math.max(mu, 1e-3); d < mid; d *= 4) {
+    edges.add(mid - d);
+    edges.add(mid + d);
+  }
+  yield* panelNodes([...edges].sort((a, b) => a - b), PHI_NODES);
+}
+
+function* panelNodes(edges: readonly number[], n: number): Generator<[number, number]> {
+  const { nodes, weights } = gaussLegendre(n);
+  for (let k = 0; k + 1 < edges.length; k++) {
+    const a = edges[k]!;
+    const b = edges[k + 1]!;
+    if (!(b > a)) continue;
+    const half = (b - a) / 2;
+    for (let i = 0; i < n; i++) yield [a + half * (1 + nodes[i]!), half * weights[i]!];
+  }
+}
+
+export type SamplingStrategy = 'ndf' | 'vndf';
+
+/**
+ * Monte Carlo estimate with n Hammersley samples (what a GPU LUT generator does).
+ * NDF sampling: weight G (v.h) / (n.v n.h) (Karis 2013, IntegrateBRDF).
+ * VNDF sampling: weight G / G1(v) (Heitz 2018, sec. 4; G1 the exact Smith term that the
+ * visible-normal pdf contains, whatever G the model uses).
+ */
+export function splitSumMonteCarlo(
+  NdotV: number,
+  roughness: number,
+  samples: number,
+  strategy: SamplingStrategy,
+  model?: Model,
+): SplitSum {
+  const geometry = resolveModel(model).geometry;
+  const G = G_BY_MODEL[geometry];
+  const mu = Math.min(1, Math.max(NdotV, TABLE_MIN_NDOTV));
+  const alpha = alphaFromRoughness(roughness);
+  const v: Vec3 = [Math.sqrt(1 - mu * mu), 0, mu];
+  const G1v = G1_Smith(mu, alpha);
+  let scale = 0;
+  let bias = 0;
+  for (let i = 0; i < samples; i++) {
+    const u = hammersley(i, samples);
+    const h = strategy === 'ndf' ? sampleGGX_NDF(u, alpha) : sampleGGX_VNDF(v, u, alpha);
+    const l = reflect(v, h);
+    const NdotL = l[2];
+    const VdotH = dot(v, h);
+    if (NdotL <= 0 || VdotH <= 0) continue;
+    const g = G(mu, NdotL, alpha);
+    const w = strategy === 'ndf' ? (g * VdotH) / (mu * h[2]) : g / G1v;
+    const x = 1 - VdotH;
+    const Fc = x * x * x * x * x;
+    scale += (1 - Fc) * w;
+    bias += Fc * w;
+  }
+  return { scale: scale / samples, bias: bias / samples };
+}
+
+export interface SplitSumTableOptions {
+  /** Monte Carlo sample count (ignored by 'quadrature'). */
+  samples?: number;
+  strategy?: SamplingStrategy | 'quadrature';
+  model?: Model;
+}
+
+/** The n.v of table column i: generated at the edges, i / (size - 1) (floored at TABLE_MIN_NDOTV). */
+export function tableNdotV(i: number, size: number): number {
+  return Math.max(i / (size - 1), TABLE_MIN_NDOTV);
+}
+/** The roughness of table row j: j / (size - 1) (floored at MIN_ROUGHNESS). */
+export function tableRoughness(j: number, size: number): number {
+  return Math.max(j / (size - 1), MIN_ROUGHNESS);
+}
+
+/**
+ * A size x size split-sum table, (scale, bias) interleaved, row j = roughness, column i = n.v,
+ * generated at node positions (edges exact). Sample it with `sampleTable`.
+ */
+export function splitSumTable(size: number, options: SplitSumTableOptions = {}): Float64Array {
+  const { samples = 1024, strategy = 'quadrature', model } = options;
+  const out = new Float64Array(size * size * 2);
+  for (let j = 0; j < size; j++) {
+    for (let i = 0; i < size; i++) {
+      const mu = tableNdotV(i, size);
+      const r = tableRoughness(j, size);
+      const s = strategy === 'quadrature' ? splitSumQuadrature(mu, r, model) : splitSumMonteCarlo(mu, r, samples, strategy, model);
+      out[(j * size + i) * 2] = s.scale;
+      out[(j * size + i) * 2 + 1] = s.bias;
+    }
+  }
+  return out;
+}
+
+/** Geometry models have their own tables: a LUT must match the shader's G (REFERENCES.md). */
+export type { GeometryModel };
