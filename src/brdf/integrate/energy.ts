@@ -1,6 +1,7 @@
 import type { GeometryModel } from '../models';
 import { ENERGY_LUT_SIZE, MIN_ROUGHNESS } from '../constants';
 import { alphaFromRoughness, splitSumQuadrature } from './splitSum';
+import precomputed from '../data/energyTables.json';
 
 /**
  * The directional-albedo table E(n.v, roughness) (F = 1, single scattering) used by the
@@ -27,19 +28,38 @@ export interface EnergyTable {
 
 
 /** Warp scale w = U_WARP alpha of the n.v axis (0.5 measured best of 0.1 to 1 for a 48-node table). */
-const U_WARP = 0.5;
+export const U_WARP = 0.5;
 
 const tables = new Map<string, EnergyTable>();
 
-/** The energy table for a geometry model (computed once, then cached). */
+/**
+ * The energy table for a geometry model, cached. The default size is read from
+ * src/brdf/data/energyTables.json (tests/unit/energy-data.test.ts holds it equal to
+ * buildEnergyTable; `npm run gen:tables` rewrites it), since building it takes seconds.
+ */
 export function energyTable(geometry: GeometryModel, size = ENERGY_LUT_SIZE): EnergyTable {
   const key = `${geometry}/${size}`;
   let table = tables.get(key);
   if (!table) {
-    table = buildEnergyTable(geometry, size);
+    table = precomputedTable(geometry, size) ?? buildEnergyTable(geometry, size);
     tables.set(key, table);
   }
   return table;
+}
+
+interface EnergyTableData {
+  size: number;
+  uWarp: number;
+  minRoughness: number;
+  tables: Record<string, number[]>;
+}
+
+function precomputedTable(geometry: GeometryModel, size: number): EnergyTable | null {
+  const data = precomputed as EnergyTableData;
+  const values = data.tables[geometry];
+  // A table generated for other axes is stale: build instead of reading wrong numbers.
+  if (data.size !== size || data.uWarp !== U_WARP || data.minRoughness !== MIN_ROUGHNESS || !values) return null;
+  return { size, geometry, E: Float64Array.from(values) };
 }
 
 /** The warped n.v coordinate of the table, u = mu (1 + w) / (mu + w), w = U_WARP alpha. */
@@ -62,7 +82,8 @@ export function energyY(roughness: number): number {
   return (Math.min(1, Math.max(MIN_ROUGHNESS, roughness)) - MIN_ROUGHNESS) / (1 - MIN_ROUGHNESS);
 }
 
-function buildEnergyTable(geometry: GeometryModel, size: number): EnergyTable {
+/** Compute the table by quadrature (seconds): E at every node. */
+export function buildEnergyTable(geometry: GeometryModel, size = ENERGY_LUT_SIZE): EnergyTable {
   const E = new Float64Array(size * size);
   for (let j = 0; j < size; j++) {
     const r = energyRowRoughness(j, size);
