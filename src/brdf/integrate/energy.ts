@@ -1,7 +1,7 @@
 import type { GeometryModel } from '../models';
 import { ENERGY_LUT_SIZE, MIN_ROUGHNESS } from '../constants';
 import { alphaFromRoughness, splitSumQuadrature } from './splitSum';
-import precomputed from '../data/energyTables.json';
+import precomputed from '../data/energyTables.json' with { type: 'json' };
 
 /**
  * The directional-albedo table E(n.v, roughness) (F = 1, single scattering) used by the

@@ -1,0 +1,357 @@
+/**
+ * The one renderer of a page. Chromium keeps 16 live WebGL contexts per page and silently drops
+ * the oldest, so every widget on a page shares ONE WebGL2 context, however many there are.
+ *
+ * Design: a single offscreen three.js WebGLRenderer (a canvas that is never in the document).
+ * Each widget owns a plain 2D canvas in its own DOM; to draw a widget, the renderer renders the
+ * widget's scene into the bottom-left w x h corner of the shared drawing buffer and copies that
+ * rectangle into the widget's 2D canvas with drawImage in the same task (the drawing buffer is
+ * valid until the task ends, so preserveDrawingBuffer is not needed).
+ * Measured here (SwiftShader, 300 x 300 sphere, MSAA): the render costs ~22 ms, the drawImage
+ * copy ~0.1 ms on top; `blitMs` in the stats is larger because drawImage is where the CPU waits
+ * for the GPU to finish the widget's draws. The alternative, one page-sized canvas behind the
+ * page with a scissor rectangle per widget, must redraw every visible widget on every scroll
+ * (25 grid widgets x ~20 ms = 0.5 s per scrolled frame on this machine) and fights layout
+ * (z-order, overflow, transforms); with per-widget canvases scrolling costs zero draws.
+ *
+ * Draw on demand: a widget calls `invalidate()` when something it shows changes; the renderer
+ * draws dirty widgets that are in view (IntersectionObserver) in the next animation frame and
+ * then sleeps: zero draw calls while nothing changes. Widgets out of view stay dirty and are
+ * drawn when they scroll in. Each widget's backing store follows its CSS size times
+ * devicePixelRatio (ResizeObserver, re-armed when the ratio changes). A lost context is restored without
+ * a reload: three.js re-creates its programs, buffers and textures on restore and every widget
+ * is drawn again.
+ *
+ * `window.__pbrRenderer` exposes `stats` (frames, drawCalls, perWidget) and `idle()` for tests.
+ */
+import * as THREE from 'three';
+import { installShaderErrorReporting } from './materialApi';
+
+/** Largest backing-store side of one widget, in device pixels (bounds memory on huge screens). */
+export const MAX_BACKING_PX = 2048;
+
+/**
+ * Time slice of one animation frame: after this much drawing the rest waits for the next frame,
+ * so a page of many widgets on a slow GPU (SwiftShader: ~20 ms a widget) stays responsive while
+ * it fills in. At least one widget is drawn per frame.
+ */
+const FRAME_BUDGET_MS = 30;
+
+/** How far outside the viewport a widget still counts as visible, so it is ready when scrolled in. */
+const VISIBILITY_MARGIN = '100px';
+
+export interface RenderClient {
+  /** Stable id (the key of stats.perWidget). */
+  readonly renderId: string;
+  /** The client's own 2D canvas, in its DOM. */
+  readonly canvas: HTMLCanvasElement;
+  /**
+   * Render the client's scene with the shared renderer. The viewport and scissor are already set
+   * to a width x height device-pixel rectangle; the client must clear it (scene.background or
+   * renderer.clear) and issue its draws.
+   */
+  draw(renderer: THREE.WebGLRenderer, width: number, height: number): void;
+}
+
+export interface ClientHandle {
+  /** Mark the client dirty: it is drawn in the next frame if it is in view. */
+  invalidate(): void;
+  /** Stop observing and forget the client. */
+  dispose(): void;
+}
+
+export interface WidgetStats {
+  /** Times this widget was drawn. */
+  frames: number;
+  /** Draw calls issued for it, in total. */
+  drawCalls: number;
+}
+
+export interface RendererStats {
+  /** Animation frames in which at least one widget was drawn. */
+  frames: number;
+  /** Draw calls issued in total. */
+  drawCalls: number;
+  perWidget: Record<string, WidgetStats>;
+  /** WebGL contexts this renderer created (1 once anything was drawn, whatever the widget count). */
+  contexts: number;
+  contextLosses: number;
+  contextRestores: number;
+  /** Shader programs currently compiled (one per distinct define set in use). */
+  programs: number;
+  /** Milliseconds spent in the last frame that drew, drawing and blitting. */
+  lastFrameMs: number;
+  /** Milliseconds spent in drawImage in total: the copies, plus the wait for the GPU to finish. */
+  blitMs: number;
+}
+
+interface ClientState {
+  readonly client: RenderClient;
+  ctx: CanvasRenderingContext2D | null;
+  dirty: boolean;
+  /** undefined until the IntersectionObserver has reported once. */
+  visible: boolean | undefined;
+  width: number;
+  height: number;
+}
+
+export class PageRenderer {
+  readonly stats: RendererStats = {
+    frames: 0, drawCalls: 0, perWidget: {}, contexts: 0, contextLosses: 0, contextRestores: 0,
+    programs: 0, lastFrameMs: 0, blitMs: 0,
+  };
+  private gl: THREE.WebGLRenderer | null = null;
+  private glCanvas: HTMLCanvasElement | null = null;
+  private contextLost = false;
+  private readonly states = new Map<RenderClient, ClientState>();
+  private readonly byCanvas = new Map<Element, ClientState>();
+  private frameRequest = 0;
+  private idleWaiters: (() => void)[] = [];
+  private readonly restoreListeners = new Set<(renderer: THREE.WebGLRenderer) => void>();
+  private readonly intersection: IntersectionObserver;
+  private readonly resize: ResizeObserver;
+
+  constructor() {
+    this.intersection = new IntersectionObserver((entries) => this.onIntersect(entries), {
+      rootMargin: VISIBILITY_MARGIN,
+    });
+    this.resize = new ResizeObserver((entries) => this.onResize(entries));
+    this.watchDevicePixelRatio();
+  }
+
+  /** The shared three.js renderer (created on first use). */
+  get renderer(): THREE.WebGLRenderer {
+    return this.gl ?? this.createRenderer();
+  }
+
+  get isContextLost(): boolean {
+    return this.contextLost;
+  }
+
+  register(client: RenderClient): ClientHandle {
+    const state: ClientState = { client, ctx: null, dirty: true, visible: undefined, width: 0, height: 0 };
+    this.states.set(client, state);
+    this.byCanvas.set(client.canvas, state);
+    this.stats.perWidget[client.renderId] ??= { frames: 0, drawCalls: 0 };
+    this.intersection.observe(client.canvas);
+    this.resize.observe(client.canvas);
+    return {
+      invalidate: () => this.invalidate(state),
+      dispose: () => this.unregister(state),
+    };
+  }
+
+  /** Called after a lost context came back (programs and textures are re-created lazily by three.js). */
+  onContextRestored(listener: (renderer: THREE.WebGLRenderer) => void): () => void {
+    this.restoreListeners.add(listener);
+    return () => this.restoreListeners.delete(listener);
+  }
+
+  /** Mark every client dirty (after a context restore, say). */
+  invalidateAll(): void {
+    for (const s of this.states.values()) s.dirty = true;
+    this.schedule();
+  }
+
+  /**
+   * Resolves once every registered widget has been seen by the visibility observer and nothing
+   * in view is waiting to be drawn: the page is idle. For tests.
+   */
+  idle(): Promise<void> {
+    return new Promise((resolve) => {
+      this.idleWaiters.push(resolve);
+      this.checkIdle();
+    });
+  }
+
+  private unregister(state: ClientState): void {
+    this.intersection.unobserve(state.client.canvas);
+    this.resize.unobserve(state.client.canvas);
+    this.states.delete(state.client);
+    this.byCanvas.delete(state.client.canvas);
+    this.checkIdle();
+  }
+
+  private invalidate(state: ClientState): void {
+    state.dirty = true;
+    if (state.visible) this.schedule();
+  }
+
+  private schedule(): void {
+    if (this.frameRequest || this.contextLost) return;
+    if (![...this.states.values()].some(isDrawable)) return;
+    this.frameRequest = requestAnimationFrame(() => this.frame());
+  }
+
+  private frame(): void {
+    this.frameRequest = 0;
+    if (this.contextLost) return;
+    const start = performance.now();
+    let drew = false;
+    for (const state of this.states.values()) {
+      if (!isDrawable(state)) continue;
+      if (drew && performance.now() - start > FRAME_BUDGET_MS) break;
+      this.drawClient(state);
+      drew = true;
+    }
+    if (drew) {
+      this.stats.frames++;
+      this.stats.lastFrameMs = performance.now() - start;
+      this.stats.programs = this.gl?.info.programs?.length ?? 0;
+    }
+    this.schedule(); // what the budget left for later
+    this.checkIdle();
+  }
+
+  private drawClient(state: ClientState): void {
+    const { width: w, height: h, client } = state;
+    const renderer = this.renderer;
+    const canvas = this.glCanvas!;
+    if (canvas.width < w || canvas.height < h) {
+      // Grow only: reallocating the drawing buffer for every widget size would thrash.
+      renderer.setSize(Math.max(canvas.width, w), Math.max(canvas.height, h), false);
+    }
+    renderer.setViewport(0, 0, w, h);
+    renderer.setScissor(0, 0, w, h);
+    renderer.setScissorTest(true);
+    renderer.info.reset();
+    client.draw(renderer, w, h);
+    const calls = renderer.info.render.calls;
+    state.ctx ??= client.canvas.getContext('2d', { alpha: false });
+    const t0 = performance.now();
+    // GL's viewport origin is bottom-left; in image rows the rectangle is the bottom h rows.
+    state.ctx?.drawImage(canvas, 0, canvas.height - h, w, h, 0, 0, w, h);
+    this.stats.blitMs += performance.now() - t0;
+    state.dirty = false;
+    this.stats.drawCalls += calls;
+    const per = (this.stats.perWidget[client.renderId] ??= { frames: 0, drawCalls: 0 });
+    per.frames++;
+    per.drawCalls += calls;
+  }
+
+  private onIntersect(entries: IntersectionObserverEntry[]): void {
+    for (const entry of entries) {
+      const state = this.byCanvas.get(entry.target);
+      if (state) state.visible = entry.isIntersecting;
+    }
+    this.schedule();
+    this.checkIdle();
+  }
+
+  private onResize(entries: ResizeObserverEntry[]): void {
+    for (const entry of entries) {
+      const state = this.byCanvas.get(entry.target);
+      if (!state) continue;
+      const [w, h] = backingSize(entry);
+      if (w === state.width && h === state.height) continue;
+      state.width = w;
+      state.height = h;
+      const canvas = state.client.canvas;
+      canvas.width = Math.max(1, w);
+      canvas.height = Math.max(1, h);
+      state.ctx = null; // resizing resets the 2D context state; fetch it again
+      state.dirty = true;
+    }
+    this.schedule();
+    this.checkIdle();
+  }
+
+  /**
+   * A devicePixelRatio change (zoom, moving to another screen) does not resize the CSS box, so
+   * re-observe every canvas: the observer then reports each once more and backingSize re-reads
+   * the ratio.
+   */
+  private watchDevicePixelRatio(): void {
+    const watch = () => {
+      const mq = matchMedia(`(resolution: ${window.devicePixelRatio}dppx)`);
+      mq.addEventListener('change', () => {
+        for (const s of this.states.values()) {
+          this.resize.unobserve(s.client.canvas);
+          this.resize.observe(s.client.canvas);
+        }
+        watch();
+      }, { once: true });
+    };
+    watch();
+  }
+
+  private checkIdle(): void {
+    if (!this.idleWaiters.length) return;
+    const states = [...this.states.values()];
+    const settled = states.every((s) => s.visible !== undefined && !(s.visible && s.dirty && s.width > 0));
+    const busy = this.frameRequest !== 0 || (!settled && !this.contextLost);
+    if (busy) return;
+    const waiters = this.idleWaiters;
+    this.idleWaiters = [];
+    for (const w of waiters) w();
+  }
+
+  private createRenderer(): THREE.WebGLRenderer {
+    const canvas = document.createElement('canvas');
+    canvas.width = 1;
+    canvas.height = 1;
+    const renderer = new THREE.WebGLRenderer({
+      canvas,
+      antialias: true,
+      alpha: false,
+      preserveDrawingBuffer: false,
+      powerPreference: 'high-performance',
+    });
+    renderer.setPixelRatio(1); // sizes below are device pixels already
+    renderer.info.autoReset = false;
+    renderer.autoClear = true;
+    // GLSL compile errors name shaders/<file>:<line>, not lines of the concatenated source.
+    installShaderErrorReporting(renderer);
+    canvas.addEventListener('webglcontextlost', () => {
+      this.contextLost = true;
+      this.stats.contextLosses++;
+      if (this.frameRequest) cancelAnimationFrame(this.frameRequest);
+      this.frameRequest = 0;
+      this.checkIdle();
+    });
+    canvas.addEventListener('webglcontextrestored', () => {
+      // three.js has already re-initialised its state in its own listener (added first).
+      this.contextLost = false;
+      this.stats.contextRestores++;
+      for (const l of this.restoreListeners) l(renderer);
+      this.invalidateAll();
+    });
+    this.gl = renderer;
+    this.glCanvas = canvas;
+    this.stats.contexts++;
+    return renderer;
+  }
+}
+
+function isDrawable(s: ClientState): boolean {
+  return s.dirty && s.visible === true && s.width > 0 && s.height > 0;
+}
+
+/**
+ * CSS content size x devicePixelRatio. (Not the 'device-pixel-content-box': Chromium's device
+ * emulation reports it in unscaled pixels, 200 where devicePixelRatio 2 makes the box 400.)
+ */
+function backingSize(entry: ResizeObserverEntry): [number, number] {
+  const dpr = window.devicePixelRatio || 1;
+  const w = Math.round(entry.contentRect.width * dpr);
+  const h = Math.round(entry.contentRect.height * dpr);
+  const s = Math.min(1, MAX_BACKING_PX / Math.max(w, h, 1));
+  return [Math.round(w * s), Math.round(h * s)];
+}
+
+declare global {
+  interface Window {
+    __pbrRenderer?: PageRenderer;
+  }
+}
+
+let pageRenderer: PageRenderer | null = null;
+
+/** The page's one renderer. */
+export function getPageRenderer(): PageRenderer {
+  if (!pageRenderer) {
+    pageRenderer = new PageRenderer();
+    window.__pbrRenderer = pageRenderer;
+  }
+  return pageRenderer;
+}

@@ -1,0 +1,3 @@
+/** Entry of the index page: page chrome and the widgets (the live sphere at the top). */
+import './page.css';
+import '../widgets/index';

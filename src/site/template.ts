@@ -1,0 +1,78 @@
+/**
+ * Page chrome: the HTML around a lesson body, and the lesson list of the index. Links are
+ * relative, so the built site works under any base path.
+ */
+import type { LessonMeta } from './lessons.ts';
+
+export interface NavLink {
+  href: string;
+  title: string;
+}
+
+export interface LessonPage {
+  title: string;
+  summary: string;
+  /** Rendered Markdown. */
+  body: string;
+  /** 1-based place among published lessons; null for drafts. */
+  position: { index: number; count: number } | null;
+  prev: NavLink | null;
+  next: NavLink | null;
+}
+
+export function escapeHtml(s: string): string {
+  return s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
+}
+
+function navLink(kind: 'prev' | 'next', link: NavLink | null): string {
+  if (!link) return `<span class="nav-${kind} nav-empty"></span>`;
+  const label = kind === 'prev' ? 'Previous lesson' : 'Next lesson';
+  const arrow = kind === 'prev' ? '← ' : '';
+  const after = kind === 'next' ? ' →' : '';
+  return `<a class="nav-${kind}" href="${escapeHtml(link.href)}" rel="${kind}"><span class="nav-label">${label}</span>` +
+    `<span class="nav-title">${arrow}${escapeHtml(link.title)}${after}</span></a>`;
+}
+
+export function renderLessonPage(p: LessonPage): string {
+  const where = p.position ? `Lesson ${p.position.index} of ${p.position.count}` : 'Draft (not listed)';
+  return `<!doctype html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<link rel="icon" href="data:,">
+<title>${escapeHtml(p.title)} · PBR Lab</title>
+<meta name="description" content="${escapeHtml(p.summary)}">
+<script type="module" src="/src/site/lesson-page.ts"></script>
+</head>
+<body class="lesson-page">
+<a class="skip-link" href="#main">Skip to the lesson</a>
+<header class="site-header">
+<a class="site-name" href="../index.html">PBR Lab</a>
+<span class="site-where">${where}</span>
+</header>
+<main id="main">
+<article class="lesson">
+<h1>${escapeHtml(p.title)}</h1>
+<p class="lesson-summary">${escapeHtml(p.summary)}</p>
+${p.body}
+</article>
+</main>
+<nav class="lesson-nav" aria-label="Previous and next lesson">
+${navLink('prev', p.prev)}
+<a class="nav-index" href="../index.html">All lessons</a>
+${navLink('next', p.next)}
+</nav>
+<footer class="site-footer"><p>PBR Lab: every number on this page comes from the reference BRDF in <code>src/brdf</code> or from the shaders tested against it.</p></footer>
+</body>
+</html>
+`;
+}
+
+/** The ordered list of lessons for the index page. */
+export function renderLessonList(lessons: readonly LessonMeta[]): string {
+  if (!lessons.length) return '<p class="lesson-list-empty">No lessons yet.</p>';
+  const items = lessons.map((l) =>
+    `<li><a href="lessons/${escapeHtml(l.slug)}.html">${escapeHtml(l.title)}</a><p>${escapeHtml(l.summary)}</p></li>`);
+  return `<ol class="lesson-list">\n${items.join('\n')}\n</ol>`;
+}

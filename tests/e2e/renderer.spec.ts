@@ -1,0 +1,129 @@
+/**
+ * The page's one renderer: one WebGL context whatever the widget count, draw on demand (zero
+ * draws while idle, a slider redraws only its widget), out-of-view widgets skipped, device
+ * pixel ratio and resize followed, a lost context restored without a reload.
+ */
+import type { PbrMaterial } from '../../src/widgets/pbr-material.ts';
+import { expect, test } from '@playwright/test';
+import { canvasPixels, captureConsole, contextCounts, countContexts, expectRendered, stats, waitIdle } from './helpers';
+
+test('zero draw calls while nothing changes', async ({ page }) => {
+  await page.goto('/tests/e2e/fixtures/two.html');
+  const before = await waitIdle(page);
+  expect(before.drawCalls).toBeGreaterThan(0);
+  // Move the pointer over the page (not over a canvas) and wait a second: nothing may draw.
+  await page.mouse.move(5, 5);
+  await page.mouse.move(600, 20, { steps: 5 });
+  await page.waitForTimeout(1000);
+  const after = await stats(page);
+  expect(after.drawCalls).toBe(before.drawCalls);
+  expect(after.frames).toBe(before.frames);
+});
+
+test('a slider redraws its widget and nothing else, without compiling', async ({ page }) => {
+  await page.goto('/tests/e2e/fixtures/two.html');
+  const before = await waitIdle(page);
+  const pixelsBefore = await canvasPixels(page, '#a');
+  const slider = page.locator('#a').getByRole('slider', { name: 'Roughness' });
+  await slider.focus();
+  await slider.press('ArrowRight'); // one step: 0.40 -> 0.41
+  await expect.poll(() => page.evaluate(() => document.querySelector<PbrMaterial>('#a')!.roughness)).toBeCloseTo(0.41, 10);
+  const after = await waitIdle(page);
+  expect(after.perWidget['a']!.frames - before.perWidget['a']!.frames).toBe(1);
+  expect(after.perWidget['b']!.frames).toBe(before.perWidget['b']!.frames);
+  expect(after.programs).toBe(before.programs);
+  expect((await canvasPixels(page, '#a')).hash).not.toBe(pixelsBefore.hash);
+  await expect(page.locator('#a').locator('output').filter({ hasText: '0.41' })).toBeVisible();
+});
+
+test('25 compact widgets share one WebGL context and all render', async ({ page }) => {
+  await countContexts(page);
+  const log = captureConsole(page);
+  await page.setViewportSize({ width: 1200, height: 1100 });
+  await page.goto('/tests/e2e/fixtures/grid.html');
+  const s = await waitIdle(page);
+  const ctx = await contextCounts(page);
+  expect(ctx.webgl).toBe(1);
+  expect(ctx.lost).toBe(0);
+  expect(s.contexts).toBe(1);
+  expect(s.contextLosses).toBe(0);
+  // The 25 widgets differ only in uniforms: one program serves them all.
+  expect(s.programs).toBe(1);
+  for (let i = 0; i < 25; i++) {
+    expect(s.perWidget[`g${i}`]?.frames, `g${i} drawn once`).toBe(1);
+    await expectRendered(page, `#g${i}`);
+  }
+  // Neighbouring cells differ (different metallic / roughness), so no blit went to the wrong canvas.
+  const hashes = new Set<number>();
+  for (let i = 0; i < 25; i++) hashes.add((await canvasPixels(page, `#g${i}`)).hash);
+  expect(hashes.size).toBe(25);
+  expect(log.errors).toEqual([]);
+  console.log(`25 widgets: ${s.frames} frames (time-sliced), drawImage incl. GPU wait ${s.blitMs.toFixed(0)} ms in total`);
+});
+
+test('a widget out of view is not drawn until it scrolls in', async ({ page }) => {
+  await page.goto('/tests/e2e/fixtures/far.html');
+  const s = await waitIdle(page);
+  expect(s.perWidget['near']!.frames).toBe(1);
+  expect(s.perWidget['far']!.frames).toBe(0);
+  await page.locator('#far').scrollIntoViewIfNeeded();
+  await expect.poll(async () => (await stats(page)).perWidget['far']!.frames).toBe(1);
+  await waitIdle(page);
+  await expectRendered(page, '#far');
+  // Scrolling back costs no draw: the pixels live in the widget's own canvas.
+  const drawn = (await stats(page)).drawCalls;
+  await page.locator('#near').scrollIntoViewIfNeeded();
+  await page.waitForTimeout(300);
+  expect((await stats(page)).drawCalls).toBe(drawn);
+});
+
+test.describe('device pixel ratio 2', () => {
+  test.use({ deviceScaleFactor: 2 });
+  test('backing store follows CSS size x devicePixelRatio', async ({ page }) => {
+    await page.goto('/tests/e2e/fixtures/far.html');
+    await waitIdle(page);
+    const size = await page.evaluate(() => {
+      const c = document.querySelector('#near')!.shadowRoot!.querySelector('canvas')!;
+      return { w: c.width, h: c.height, cssW: c.getBoundingClientRect().width };
+    });
+    expect(size.w).toBe(Math.round(size.cssW * 2));
+    expect(size.h).toBe(size.w);
+    await expectRendered(page, '#near');
+  });
+});
+
+test('a resized widget gets a new backing store and is redrawn', async ({ page }) => {
+  await page.goto('/tests/e2e/fixtures/far.html');
+  const before = await waitIdle(page);
+  await page.evaluate(() => { (document.querySelector('#near') as HTMLElement).style.width = '120px'; });
+  await expect.poll(() => page.evaluate(() => document.querySelector('#near')!.shadowRoot!.querySelector('canvas')!.width)).toBe(120);
+  const after = await waitIdle(page);
+  expect(after.perWidget['near']!.frames).toBe(before.perWidget['near']!.frames + 1);
+  await expectRendered(page, '#near');
+});
+
+test('a lost WebGL context is restored without a reload and every widget redrawn', async ({ page }) => {
+  await countContexts(page);
+  const log = captureConsole(page);
+  await page.goto('/tests/e2e/fixtures/two.html');
+  const before = await waitIdle(page);
+  await page.evaluate(() => { (window as unknown as { __sameDocument: boolean }).__sameDocument = true; });
+  await page.evaluate(() => {
+    const gl = window.__pbrRenderer!.renderer.getContext();
+    (window as unknown as { __lose: WEBGL_lose_context }).__lose = gl.getExtension('WEBGL_lose_context')!;
+    (window as unknown as { __lose: WEBGL_lose_context }).__lose.loseContext();
+  });
+  await expect.poll(async () => (await stats(page)).contextLosses).toBe(1);
+  // A change while the context is lost must not throw and must show after the restore.
+  await page.evaluate(() => { document.querySelector<PbrMaterial>('#a')!.roughness = 0.8; });
+  await page.evaluate(() => (window as unknown as { __lose: WEBGL_lose_context }).__lose.restoreContext());
+  await expect.poll(async () => (await stats(page)).contextRestores).toBe(1);
+  const after = await waitIdle(page);
+  expect(after.perWidget['a']!.frames).toBeGreaterThan(before.perWidget['a']!.frames);
+  expect(after.perWidget['b']!.frames).toBeGreaterThan(before.perWidget['b']!.frames);
+  await expectRendered(page, '#a');
+  await expectRendered(page, '#b');
+  expect(await page.evaluate(() => (window as unknown as { __sameDocument?: boolean }).__sameDocument)).toBe(true);
+  expect((await contextCounts(page)).webgl).toBe(1);
+  expect(log.errors).toEqual([]);
+});
