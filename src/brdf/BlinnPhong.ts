@@ -1,3 +1,10 @@
+import type { Vec3 } from './vec3';
+import { add, dot, mix, normalize } from './vec3';
+import type { Material } from './models';
+import type { BrdfValue } from './evaluateBrdf';
+import { MIN_ROUGHNESS } from './constants';
+import { Fd_Lambert } from './Fd_Lambert';
+
 /**
  * The classic, unnormalised Blinn-Phong highlight (n.h)^s, as legacy fixed-function lighting
  * used it: Blinn 1977, "Models of Light Reflection for Computer Synthesized Pictures", eq. 2
@@ -16,4 +23,33 @@ export function BlinnPhong(NdotH: number, shininess: number): number {
 export function shininessFromRoughness(roughness: number): number {
   const alpha = roughness * roughness;
   return Math.max(0, 2 / (alpha * alpha) - 2);
+}
+
+/**
+ * The legacy model's specular colour k_s: a white highlight on dielectrics (k_s = 1, as
+ * fixed-function lighting had it) and the albedo on metals: mix(1, albedo, metallic).
+ */
+export function blinnPhongSpecularColor(m: Material): Vec3 {
+  const t = Math.min(1, Math.max(0, m.metallic));
+  return [mix(1, m.albedo[0], t), mix(1, m.albedo[1], t), mix(1, m.albedo[2], t)];
+}
+
+/**
+ * The legacy Blinn-Phong "BRDF" that lesson 2 measures: Lambert diffuse (1 - metallic) albedo / pi
+ * plus k_s (n.h)^s with s = shininessFromRoughness(roughness); no Fresnel and no masking (the
+ * legacy model has neither), so it is not energy conserving. Zero below the horizon.
+ */
+export function evaluateBlinnPhong(m: Material, n: Vec3, v: Vec3, l: Vec3): BrdfValue {
+  const zero: BrdfValue = { diffuse: [0, 0, 0], specular: [0, 0, 0] };
+  const nn = normalize(n), vv = normalize(v), ll = normalize(l);
+  if (!nn || !vv || !ll || !(dot(nn, vv) > 0) || !(dot(nn, ll) > 0)) return zero;
+  const h = normalize(add(vv, ll));
+  if (!h) return zero;
+  const highlight = BlinnPhong(dot(nn, h), shininessFromRoughness(Math.max(m.roughness, MIN_ROUGHNESS)));
+  const ks = blinnPhongSpecularColor(m);
+  const fd = Fd_Lambert() * (1 - Math.min(1, Math.max(0, m.metallic)));
+  return {
+    diffuse: [m.albedo[0] * fd, m.albedo[1] * fd, m.albedo[2] * fd],
+    specular: [ks[0] * highlight, ks[1] * highlight, ks[2] * highlight],
+  };
 }

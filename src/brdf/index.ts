@@ -20,7 +20,7 @@ export { F_Schlick, F_avg_Schlick } from './F_Schlick';
 export { F_Dielectric, etaFromF0 } from './F_Dielectric';
 export { Fd_Lambert } from './Fd_Lambert';
 export { Fd_Burley } from './Fd_Burley';
-export { BlinnPhong, shininessFromRoughness } from './BlinnPhong';
+export { BlinnPhong, shininessFromRoughness, blinnPhongSpecularColor, evaluateBlinnPhong } from './BlinnPhong';
 export { f_ms_KullaConty, F_ms_KullaConty } from './multiScatter';
 export { G_BY_MODEL, V_BY_MODEL } from './geometry';
 

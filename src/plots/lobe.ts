@@ -14,10 +14,7 @@
  */
 import {
   evaluateBrdf,
-  BlinnPhong,
-  shininessFromRoughness,
-  specularF0,
-  Fd_Lambert,
+  evaluateBlinnPhong,
   directionalAlbedo,
   resolveModel,
   type Material,
@@ -108,33 +105,11 @@ function channelValue(c: Vec3, channel: LobeChannel): number {
   }
 }
 
-/**
- * The legacy Blinn-Phong model of lesson 2 as a BRDF: the unnormalised highlight (n.h)^s of
- * Blinn 1977 ("Models of Light Reflection for Computer Synthesized Pictures", eq. 2; src/brdf
- * BlinnPhong) used directly as the specular f_r, coloured by the metal-rough F0 (no Fresnel, no
- * masking: the legacy model has neither), with s = shininessFromRoughness(roughness) (Walter et al.
- * 2007, sec. 5.2). Diffuse: Lambert, (1 - metallic) albedo / pi. Not energy conserving, by design.
- */
-function blinnPhongRgb(m: Material, v: Vec3, l: Vec3): { diffuse: Vec3; specular: Vec3 } {
-  const zero: Vec3 = [0, 0, 0];
-  if (!(v[2] > 0) || !(l[2] > 0)) return { diffuse: zero, specular: zero };
-  const len = Math.hypot(v[0] + l[0], v[1] + l[1], v[2] + l[2]);
-  if (!(len > 0)) return { diffuse: zero, specular: zero };
-  const NdotH = (v[2] + l[2]) / len;
-  const highlight = BlinnPhong(NdotH, shininessFromRoughness(Math.max(m.roughness, MIN_ROUGHNESS)));
-  const F0 = specularF0(m);
-  const fd = Fd_Lambert() * (1 - Math.min(1, Math.max(0, m.metallic)));
-  return {
-    diffuse: [m.albedo[0] * fd, m.albedo[1] * fd, m.albedo[2] * fd],
-    specular: [F0[0] * highlight, F0[1] * highlight, F0[2] * highlight],
-  };
-}
-
 /** The plotted lobe value toward l (unit, local frame), for the view v of `params`. */
 export function lobeAt(params: LobeParams, l: Vec3, v: Vec3 = viewDirection(params.thetaV)): LobeValue {
   const rgb =
     params.lobe.shading === 'blinn-phong'
-      ? blinnPhongRgb(params.material, v, l)
+      ? evaluateBlinnPhong(params.material, [0, 0, 1], v, l)
       : evaluateBrdf(params.material, NORMAL, v, l, params.lobe.model);
   const w = params.quantity === 'fr-cos' ? Math.max(0, l[2]) : 1;
   const diffuse = channelValue(rgb.diffuse, params.channel) * w;

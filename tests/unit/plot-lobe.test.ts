@@ -1,5 +1,5 @@
 import { describe, expect, test } from 'vitest';
-import { evaluateBrdf, directionalAlbedo, specularF0, type Material, type Vec3 } from '../../src/brdf';
+import { evaluateBrdf, directionalAlbedo, blinnPhongSpecularColor, type Material, type Vec3 } from '../../src/brdf';
 import {
   findPeak,
   lobeAtAngle,
@@ -142,14 +142,16 @@ describe('mirror direction and peaks', () => {
 });
 
 describe('Blinn-Phong overlay (lesson 2)', () => {
-  test('its highlight peaks at F0 whatever the roughness, while GGX grows as roughness falls', () => {
+  test('its highlight peaks at k_s (white on a dielectric) whatever the roughness, while GGX grows as roughness falls', () => {
     const peakAtMirror = (roughness: number, shading: 'cook-torrance' | 'blinn-phong') => {
       const p = params({ material: { ...plastic, roughness }, lobe: lobeModel({}, shading), quantity: 'fr' });
       return lobeAtAngle(p, p.thetaV).specular;
     };
-    const F0 = luminance(specularF0(plastic));
-    expect(peakAtMirror(0.2, 'blinn-phong')).toBeCloseTo(F0, 12);
-    expect(peakAtMirror(0.8, 'blinn-phong')).toBeCloseTo(F0, 12);
+    // (n.h)^s = 1 at the mirror direction, so the peak is the specular colour k_s itself.
+    const ks = luminance(blinnPhongSpecularColor(plastic));
+    expect(ks).toBe(1);
+    expect(peakAtMirror(0.2, 'blinn-phong')).toBeCloseTo(ks, 12);
+    expect(peakAtMirror(0.8, 'blinn-phong')).toBeCloseTo(ks, 12);
     expect(peakAtMirror(0.2, 'cook-torrance') / peakAtMirror(0.8, 'cook-torrance')).toBeGreaterThan(10);
   });
 
