@@ -43,3 +43,9 @@ export const TABLE_MIN_NDOTV = 1e-4;
 
 /** Side of the directional-albedo table E(n.v, roughness) used by multi-scatter compensation. */
 export const ENERGY_LUT_SIZE = 48;
+
+/**
+ * Warp of the energy table's n.v axis: u = mu (1 + w) / (mu + w), w = ENERGY_U_WARP alpha
+ * (src/brdf/integrate/energy.ts; 0.5 measured best of 0.1 to 1 for the 48-node table).
+ */
+export const ENERGY_U_WARP = 0.5;

@@ -144,8 +144,10 @@ function F_Schlick_emulated(A: Arith, VdotH: number, F0: number): number {
 }
 
 function F_Dielectric_emulated(A: Arith, cosTheta: number, F0: number): number {
-  const eta = etaFromF0(F0);
-  if (!Number.isFinite(eta)) return 1;
+  // GLSL has no portable infinity: the twin caps eta at MEDIUMP_FLT_MAX and reads the cap as
+  // an infinitely dense medium (F = 1), which moves F by < 6.1e-5 (F0 > 0.99994 only).
+  const eta = Math.min(etaFromF0(F0), MEDIUMP_FLT_MAX);
+  if (eta >= MEDIUMP_FLT_MAX) return 1;
   const e = A.c(eta);
   const ci = A.min(1, A.max(0, cosTheta));
   const sin2t = A.div(A.sub(1, A.mul(ci, ci)), A.mul(e, e));
@@ -196,6 +198,9 @@ export function evaluateBrdfEmulated(m: Material, nIn: Vec3, vIn: Vec3, lIn: Vec
   const nxh = A.cross(n, h);
   const NxH2 = A.dot(nxh, nxh);
 
+  // The floored roughness sets alpha; Burley takes the unfloored perceptual roughness (as the
+  // float64 reference does).
+  const perceptual = A.c(Math.min(1, Math.max(0, m.roughness)));
   const roughness = A.c(Math.min(1, Math.max(minRoughnessFor(p), m.roughness)));
   const alpha = A.mul(roughness, roughness);
   const metallic = A.c(Math.min(1, Math.max(0, m.metallic)));
@@ -210,12 +215,12 @@ export function evaluateBrdfEmulated(m: Material, nIn: Vec3, vIn: Vec3, lIn: Vec
   let ms: number[] = [0, 0, 0];
   if (model.multiScatter) {
     const table = energyTable(model.geometry);
-    const Ev = A.c(lookupEnergy(table, NdotV, roughness));
-    const El = A.c(lookupEnergy(table, NdotL, roughness));
-    // 1 - E_avg is a per-material constant computed on the CPU (a uniform in the shader).
+    // The shader's texture stores 1 - E (formed in float64), so its digits survive E -> 1.
+    const lostV = A.c(1 - lookupEnergy(table, NdotV, roughness));
+    const lostL = A.c(1 - lookupEnergy(table, NdotL, roughness));
     const lost = A.c(lookupEnergyLost(table, roughness));
     const Eavg = A.sub(1, lost);
-    const base = lost > 0 ? A.div(A.mul(A.mul(A.sub(1, Ev), A.sub(1, El)), A.c(INV_PI)), lost) : 0;
+    const base = lost > 0 ? A.div(A.mul(A.mul(lostV, lostL), A.c(INV_PI)), lost) : 0;
     ms = F0.map((f0) => {
       const Favg = A.add(f0, A.div(A.sub(1, f0), 21));
       const Fms = A.div(A.mul(A.mul(Favg, Favg), Eavg), A.sub(1, A.mul(Favg, A.sub(1, Eavg))));
@@ -226,7 +231,7 @@ export function evaluateBrdfEmulated(m: Material, nIn: Vec3, vIn: Vec3, lIn: Vec
   const c = A.sub(1, metallic);
   const diffuse = albedo.map((a, i) =>
     model.diffuse === 'burley'
-      ? A.mul(A.mul(a, c), Fd_Burley_emulated(A, NdotV, NdotL, LdotH, roughness))
+      ? A.mul(A.mul(a, c), Fd_Burley_emulated(A, NdotV, NdotL, LdotH, perceptual))
       : A.mul(A.mul(A.mul(A.sub(1, F[i]!), a), c), A.c(INV_PI)),
   ) as unknown as Vec3;
   return { diffuse, specular };

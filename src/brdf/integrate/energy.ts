@@ -1,5 +1,5 @@
 import type { GeometryModel } from '../models';
-import { ENERGY_LUT_SIZE, MIN_ROUGHNESS } from '../constants';
+import { ENERGY_LUT_SIZE, ENERGY_U_WARP, MIN_ROUGHNESS } from '../constants';
 import { alphaFromRoughness, splitSumQuadrature } from './splitSum';
 import precomputed from '../data/energyTables.json' with { type: 'json' };
 
@@ -27,8 +27,8 @@ export interface EnergyTable {
 
 
 
-/** Warp scale w = U_WARP alpha of the n.v axis (0.5 measured best of 0.1 to 1 for a 48-node table). */
-export const U_WARP = 0.5;
+/** Warp scale of the n.v axis (the one definition is in constants.ts). */
+export const U_WARP = ENERGY_U_WARP;
 
 const tables = new Map<string, EnergyTable>();
 

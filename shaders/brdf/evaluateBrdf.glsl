@@ -1,0 +1,185 @@
+// The BRDF f_r(v, l) of the metal-roughness model, without the cosine: the entry every material
+// shader and the GPU probe use. Twin of evaluateBrdf / evaluateTerms / specularF0 in
+// src/brdf/evaluateBrdf.ts, term for term (glTF 2.0 appendix B for the metal-roughness mix):
+//   alpha = max(roughness, MIN_ROUGHNESS)^2, F0 = mix(0.04, albedo, metallic),
+//   specular = D V F (+ the Kulla-Conty lobe with BRDF_MULTI_SCATTER),
+//   diffuse = (1 - F)(1 - metallic) albedo / pi (Lambert) or (1 - metallic) albedo Fd_Burley,
+//   zero when n.v <= 0, n.l <= 0 or |v + l|^2 <= HALF_VECTOR_MIN_LENGTH_SQ.
+//
+// Variant defines (src/gl/variants.ts): BRDF_GEOMETRY, BRDF_FRESNEL, BRDF_DIFFUSE,
+// BRDF_MULTI_SCATTER choose the model. The lesson switches default to the reference:
+// BRDF_TERM_* = 0 replaces a term by its neutral factor (D, G, F -> 1 (F also leaves the diffuse
+// weight 1 - F); diffuse, specular -> 0), MISTAKE_* re-create common bugs. With every switch at
+// its default this file computes exactly what the TS reference computes (tests/gpu/parity.spec.ts).
+#include "brdf/precision.glsl"
+#include "brdf/D_GGX.glsl"
+#include "brdf/geometry.glsl"
+#include "brdf/F_Schlick.glsl"
+#include "brdf/F_Dielectric.glsl"
+#include "brdf/Fd_Lambert.glsl"
+#include "brdf/Fd_Burley.glsl"
+#include "brdf/multiScatter.glsl"
+#include "brdf/integrate/energy.glsl"
+#include "brdf/integrate/splitSum.glsl"
+
+#ifndef BRDF_TERM_D
+#error "variant defines missing: build with variantDefines() (src/gl/variants.ts)"
+#endif
+
+#if BRDF_MULTI_SCATTER
+// The energy table of BRDF_GEOMETRY (src/gl/energyTexture.ts); set by programs.ts / the probe.
+uniform highp sampler2D uEnergyTable;
+#endif
+
+// #region types
+struct Material {
+  vec3 albedo;     // linear RGB
+  float metallic;  // [0, 1]
+  float roughness; // perceptual, [0, 1]; alpha = roughness^2
+};
+
+struct BrdfValue {
+  vec3 diffuse;
+  vec3 specular;
+};
+
+// Every intermediate of one evaluation (what a debug view or a pixel pick shows).
+struct BrdfTerms {
+  bool valid;       // false where f_r is zero by definition (the TS evaluateTerms returns null)
+  vec3 n, v, l, h;
+  float NdotV, NdotL, NdotH, VdotH, alpha;
+  vec3 F0;
+  float D, G, V;    // V = G / (4 n.v n.l)
+  vec3 F;
+  vec3 multiScatter;
+  vec3 diffuse;
+  vec3 specular;
+};
+// #endregion types
+
+// #region specularF0
+// mix(0.04, albedo, metallic) written as a (1 - t) + b t, exact at both ends like the TS mix.
+vec3 specularF0(Material m) {
+  float metallic = clamp(m.metallic, 0.0, 1.0);
+#if MISTAKE_ZERO_F0
+  // Mistake: dielectrics given F0 = 0 (no specular at all) instead of 0.04.
+  return m.albedo * metallic;
+#else
+  return DIELECTRIC_F0 * (1.0 - metallic) + m.albedo * metallic;
+#endif
+}
+// #endregion specularF0
+
+// #region fresnel
+vec3 fresnel(float VdotH, vec3 F0) {
+#if MISTAKE_NO_FRESNEL
+  // Mistake: reflectance without its angle dependence, F = F0 everywhere.
+  return F0;
+#elif BRDF_FRESNEL == FRESNEL_EXACT
+  return vec3(F_Dielectric(VdotH, etaFromF0(F0.r)), F_Dielectric(VdotH, etaFromF0(F0.g)), F_Dielectric(VdotH, etaFromF0(F0.b)));
+#else
+  return F_Schlick(VdotH, F0);
+#endif
+}
+// #endregion fresnel
+
+// #region multiScatterLobe
+#if BRDF_MULTI_SCATTER
+vec3 multiScatterLobe(vec3 F0, float NdotV, float NdotL, float roughness) {
+  float lost = lookupEnergyLost(uEnergyTable, roughness); // 1 - E_avg
+  float lossV = lookupEnergyAndLoss(uEnergyTable, NdotV, roughness).y;
+  float lossL = lookupEnergyAndLoss(uEnergyTable, NdotL, roughness).y;
+  return f_ms_KullaConty_loss(lossV, lossL, lost) * F_ms_KullaConty(F0, 1.0 - lost);
+}
+#endif
+// #endregion multiScatterLobe
+
+// #region diffuseLobe
+vec3 diffuseLobe(Material m, vec3 F, float metallic, float NdotV, float NdotL, float LdotH, float roughness) {
+  float c = 1.0 - metallic;
+#if BRDF_DIFFUSE == DIFFUSE_BURLEY
+  return m.albedo * (Fd_Burley(NdotV, NdotL, LdotH, roughness) * c);
+#else
+  return (1.0 - F) * m.albedo * (Fd_Lambert() * c);
+#endif
+}
+// #endregion diffuseLobe
+
+// #region evaluateTerms
+BrdfTerms evaluateTerms(Material m, vec3 nIn, vec3 vIn, vec3 lIn) {
+  BrdfTerms t;
+  t.valid = false;
+  t.diffuse = vec3(0.0);
+  t.specular = vec3(0.0);
+  t.multiScatter = vec3(0.0);
+  t.F = vec3(0.0);
+  t.D = 0.0;
+  t.G = 0.0;
+  t.V = 0.0;
+  // Zero-length directions are not directions (TS normalize returns null).
+  if (!(dot(nIn, nIn) > 0.0) || !(dot(vIn, vIn) > 0.0) || !(dot(lIn, lIn) > 0.0)) return t;
+  t.n = normalize(nIn);
+  t.v = normalize(vIn);
+  t.l = normalize(lIn);
+  t.NdotV = dot(t.n, t.v);
+  t.NdotL = dot(t.n, t.l);
+  if (!(t.NdotV > 0.0) || !(t.NdotL > 0.0)) return t;
+  vec3 vl = t.v + t.l;
+  float vl2 = dot(vl, vl);
+  if (vl2 <= HALF_VECTOR_MIN_LENGTH_SQ) return t;
+  t.valid = true;
+  t.h = vl * inversesqrt(vl2);
+  t.NdotH = dot(t.n, t.h);
+  t.VdotH = clamp(dot(t.v, t.h), 0.0, 1.0);
+  float LdotH = clamp(dot(t.l, t.h), 0.0, 1.0);
+  vec3 nxh = cross(t.n, t.h);
+  float NxH2 = dot(nxh, nxh);
+
+  float roughness = clamp(m.roughness, 0.0, 1.0);
+#if MISTAKE_LINEAR_ROUGHNESS
+  // Mistake: the perceptual roughness fed to D and G as if it were alpha.
+  t.alpha = max(roughness, MIN_ROUGHNESS_FOR_PRECISION);
+#else
+  t.alpha = alphaFromRoughness(roughness);
+#endif
+  float metallic = clamp(m.metallic, 0.0, 1.0);
+  t.F0 = specularF0(m);
+
+  t.D = D_GGX(t.NdotH, NxH2, t.alpha);
+  t.G = G_byModel(t.NdotV, t.NdotL, t.alpha);
+  t.V = V_byModel(t.NdotV, t.NdotL, t.alpha);
+  t.F = fresnel(t.VdotH, t.F0);
+#if !BRDF_TERM_D
+  t.D = 1.0;
+#endif
+#if !BRDF_TERM_G
+  t.G = 1.0;
+  t.V = 1.0 / (4.0 * t.NdotV * t.NdotL);
+#endif
+  vec3 diffuseF = t.F;
+#if !BRDF_TERM_F
+  t.F = vec3(1.0);
+  diffuseF = vec3(0.0);
+#endif
+#if BRDF_MULTI_SCATTER
+  t.multiScatter = multiScatterLobe(t.F0, t.NdotV, t.NdotL, roughness);
+#endif
+  float DV = saturateMediump(t.D * t.V);
+  t.specular = DV * t.F + t.multiScatter;
+  t.diffuse = diffuseLobe(m, diffuseF, metallic, t.NdotV, t.NdotL, LdotH, roughness);
+#if !BRDF_TERM_SPECULAR
+  t.specular = vec3(0.0);
+#endif
+#if !BRDF_TERM_DIFFUSE
+  t.diffuse = vec3(0.0);
+#endif
+  return t;
+}
+// #endregion evaluateTerms
+
+// #region evaluateBrdf
+BrdfValue evaluateBrdf(Material m, vec3 n, vec3 v, vec3 l) {
+  BrdfTerms t = evaluateTerms(m, n, v, l);
+  return BrdfValue(t.diffuse, t.specular);
+}
+// #endregion evaluateBrdf

@@ -1,0 +1,33 @@
+// GPU probe (tests/gpu/probe.html): one BRDF evaluation per texel, through the same
+// evaluateBrdf/evaluateTerms the material shaders use (evaluateBlinnPhong with SHADING_BLINN_PHONG),
+// into RGBA32F targets read back as floats.
+// Inputs: uInputs is W x 4H RGBA32F; for output texel (x, y) the rows y, y + H, y + 2H, y + 3H
+// hold (albedo, metallic), (n, roughness), (v, -), (l, -).
+#include "brdf/BlinnPhong.glsl"
+
+uniform highp sampler2D uInputs;
+uniform int uRows;
+
+layout(location = 0) out highp vec4 outDiffuse;
+layout(location = 1) out highp vec4 outSpecular;
+layout(location = 2) out highp vec4 outDGV;   // (D, G, V, valid)
+layout(location = 3) out highp vec4 outF;     // (F, NdotH)
+
+void main() {
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  vec4 a = texelFetch(uInputs, p, 0);
+  vec4 b = texelFetch(uInputs, p + ivec2(0, uRows), 0);
+  vec4 c = texelFetch(uInputs, p + ivec2(0, 2 * uRows), 0);
+  vec4 d = texelFetch(uInputs, p + ivec2(0, 3 * uRows), 0);
+  Material m = Material(a.rgb, a.a, b.w);
+  BrdfTerms t = evaluateTerms(m, b.xyz, c.xyz, d.xyz);
+#if SHADING == SHADING_BLINN_PHONG
+  BrdfValue f = evaluateBlinnPhong(m, b.xyz, c.xyz, d.xyz);
+#else
+  BrdfValue f = evaluateBrdf(m, b.xyz, c.xyz, d.xyz);
+#endif
+  outDiffuse = vec4(f.diffuse, 1.0);
+  outSpecular = vec4(f.specular, 1.0);
+  outDGV = t.valid ? vec4(t.D, t.G, t.V, 1.0) : vec4(0.0);
+  outF = t.valid ? vec4(t.F, t.NdotH) : vec4(0.0);
+}

@@ -1,0 +1,129 @@
+/**
+ * Every shader variant the project builds, compiled by glslangValidator (Khronos' reference
+ * GLSL front end, Debian package glslang-tools) as GLSL ES 3.00: material programs (see
+ * variantCoverage.ts for which variants), the GPU probe for every model and precision, the DFG
+ * LUT generator. Runs in Node before the browser tests (npm run test:glsl), so a shader that
+ * does not compile fails in seconds, with the original file:line.
+ */
+import { spawnSync } from 'node:child_process';
+import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { afterAll, describe, expect, it } from 'vitest';
+import { allModels, GEOMETRY_MODELS } from '../../src/brdf/index';
+import type { BuiltShader, ShaderFileSet } from '../../src/gl/shaderLoader';
+import { buildShader, SHADER_FILES, translateShaderLog } from '../../src/gl/shaderLoader';
+import { buildMaterialShaders } from '../../src/gl/programs';
+import { coveredVariants, DIMENSIONS, pairwiseRows } from './variantCoverage';
+import { buildDfgLutShaders, buildProbeShaders } from '../gpu/probePrograms';
+
+const GLSLANG = process.env.GLSLANG_VALIDATOR ?? 'glslangValidator';
+const workDir = mkdtempSync(join(tmpdir(), 'pbr-glslang-'));
+afterAll(() => rmSync(workDir, { recursive: true, force: true }));
+
+function requireGlslang(): void {
+  const probe = spawnSync(GLSLANG, ['--version'], { encoding: 'utf8' });
+  if (probe.error || probe.status !== 0)
+    throw new Error(`${GLSLANG} not found: install it with \`sudo apt-get install -y glslang-tools\` (or set GLSLANG_VALIDATOR)`);
+}
+
+interface Checked {
+  label: string;
+  built: BuiltShader;
+}
+
+/** Compile shaders in batches of one glslangValidator process; returns label -> log (errors only). */
+function compileAll(shaders: readonly Checked[], files: ShaderFileSet = SHADER_FILES): Map<string, string> {
+  requireGlslang();
+  const failures = new Map<string, string>();
+  const BATCH = 100;
+  for (let start = 0; start < shaders.length; start += BATCH) {
+    const batch = shaders.slice(start, start + BATCH);
+    const paths = batch.map((s, k) => {
+      const path = join(workDir, `${start + k}.${s.built.stage === 'vertex' ? 'vert' : 'frag'}`);
+      writeFileSync(path, s.built.code);
+      return path;
+    });
+    const run = spawnSync(GLSLANG, paths, { encoding: 'utf8', maxBuffer: 64 << 20 });
+    if (run.error) throw run.error;
+    // Output: each file's path on its own line, followed by that file's messages.
+    const logs = new Map<string, string[]>();
+    let current: string | undefined;
+    for (const line of `${run.stdout}\n${run.stderr}`.split('\n')) {
+      if (paths.includes(line.trim())) current = line.trim();
+      else if (current && line.trim()) logs.get(current)?.push(line) ?? logs.set(current, [line]);
+    }
+    batch.forEach((s, k) => {
+      const log = (logs.get(paths[k]!) ?? []).join('\n');
+      if (/ERROR:/.test(log)) failures.set(s.label, translateShaderLog(log, files));
+    });
+    if (run.status !== 0 && failures.size === 0) throw new Error(`glslangValidator exited ${run.status} without a parsable error:\n${run.stdout}${run.stderr}`);
+  }
+  return failures;
+}
+
+function report(failures: Map<string, string>): string {
+  return [...failures].map(([label, log]) => `--- ${label}\n${log}`).join('\n');
+}
+
+describe('glslangValidator: every shader variant compiles as GLSL ES 3.00', () => {
+  it('the covering set reaches every pair of variant choices', () => {
+    // Sanity of the generator itself: recount the pairs its rows contain.
+    const sizes = DIMENSIONS.map((d) => d.values.length);
+    const rows = pairwiseRows(sizes);
+    let pairs = 0;
+    for (let i = 0; i < sizes.length; i++) for (let j = i + 1; j < sizes.length; j++) pairs += sizes[i]! * sizes[j]!;
+    const seen = new Set(rows.flatMap((r) => r.flatMap((a, i) => r.slice(i + 1).map((b, dj) => `${i}:${a}|${i + 1 + dj}:${b}`))));
+    expect(seen.size).toBe(pairs);
+  });
+
+  it('material programs (vertex once, fragment per variant)', () => {
+    const variants = coveredVariants();
+    expect(variants.length).toBeGreaterThan(96);
+    const shaders: Checked[] = [{ label: 'material.vert', built: buildMaterialShaders(variants[0]!).vertex }];
+    for (const v of variants) shaders.push({ label: `material.frag ${JSON.stringify(v)}`, built: buildMaterialShaders(v).fragment });
+    const failures = compileAll(shaders);
+    expect(failures.size, report(failures)).toBe(0);
+    console.log(`glslang: ${shaders.length} material shaders compiled`);
+  });
+
+  it('the GPU probe for every model, highp and mediump', () => {
+    const shaders: Checked[] = [{ label: 'fullscreen.vert', built: buildProbeShaders().vertex }];
+    for (const model of allModels())
+      for (const precision of ['highp', 'mediump'] as const)
+        shaders.push({ label: `probe.frag ${JSON.stringify(model)} ${precision}`, built: buildProbeShaders(model, precision).fragment });
+    const failures = compileAll(shaders);
+    expect(failures.size, report(failures)).toBe(0);
+  });
+
+  it('the DFG LUT generator for both strategies and every geometry model', () => {
+    const shaders: Checked[] = [];
+    for (const geometry of GEOMETRY_MODELS)
+      for (const strategy of ['ndf', 'vndf'] as const)
+        shaders.push({ label: `dfgLut.frag ${geometry} ${strategy}`, built: buildDfgLutShaders({ size: 32, samples: 256, strategy, geometry }).fragment });
+    const failures = compileAll(shaders);
+    expect(failures.size, report(failures)).toBe(0);
+  });
+});
+
+describe('glslangValidator: errors come back as the original file and line', () => {
+  const files: ShaderFileSet = {
+    'entry.frag': ['#include "lib/ok.glsl"', '#include "lib/bad.glsl"', 'out highp vec4 c;', 'void main() { c = vec4(ok() + bad()); }'].join('\n'),
+    'lib/ok.glsl': ['// fine', 'float ok() {', '  return 1.0;', '}'].join('\n'),
+    'lib/bad.glsl': ['// line 1', 'float bad() {', '  return undeclaredThing;', '}'].join('\n'),
+  };
+
+  it('an undeclared identifier on line 3 of an included file is reported there, and only that shader fails in a batch', () => {
+    const good = buildShader('lib/ok.glsl', { stage: 'fragment', files: { ...files, 'lib/ok.glsl': 'out highp vec4 c;\nvoid main() { c = vec4(1.0); }' } });
+    const bad = buildShader('entry.frag', { stage: 'fragment', files });
+    const failures = compileAll([{ label: 'good 1', built: good }, { label: 'entry', built: bad }, { label: 'good 2', built: good }], files);
+    expect([...failures.keys()]).toEqual(['entry']);
+    expect(failures.get('entry')).toMatch(/ERROR: shaders\/lib\/bad\.glsl:3: 'undeclaredThing' : undeclared identifier/);
+  });
+
+  it('an error in the entry after an include keeps the entry numbering', () => {
+    const broken = { ...files, 'lib/bad.glsl': 'float bad() { return 2.0; }', 'entry.frag': files['entry.frag']!.replace('vec4(ok() + bad())', 'vec4(ok() + bad() + nope)') };
+    const failures = compileAll([{ label: 'entry', built: buildShader('entry.frag', { stage: 'fragment', files: broken }) }], broken);
+    expect(failures.get('entry')).toMatch(/ERROR: shaders\/entry\.frag:4: 'nope' : undeclared identifier/);
+  });
+});

@@ -1,0 +1,63 @@
+/**
+ * How the probe and LUT programs are built: shared by the probe page (tests/gpu/probe.ts) and
+ * the glslangValidator check (tests/glsl), so both compile exactly the same sources.
+ */
+import type { Model, GeometryModel } from '../../src/brdf/index';
+import type { BuiltShader } from '../../src/gl/shaderLoader';
+import { buildShader } from '../../src/gl/shaderLoader';
+import type { MaterialVariant, VariantPrecision } from '../../src/gl/variants';
+import { makeVariant, variantBuildOptions, variantFromModel, variantKey } from '../../src/gl/variants';
+
+/** Lesson switches a probe may turn (everything else of the variant is the model's). */
+export interface ProbeSwitches {
+  shading?: MaterialVariant['shading'];
+  terms?: Partial<MaterialVariant['terms']>;
+  mistakes?: Partial<Omit<MaterialVariant['mistakes'], 'normalMap'>>;
+}
+
+export interface ProbeProgramSources {
+  key: string;
+  vertex: BuiltShader;
+  fragment: BuiltShader;
+}
+
+/**
+ * The probe for a TS Model: the fragment stage is built from the material variant that the site
+ * uses for that model (variantFromModel: every term on, no mistake), so the parity tests test
+ * the define set the site compiles. `switches` turns lesson switches (terms, mistakes) on top.
+ */
+export function buildProbeShaders(model: Model = {}, precision: VariantPrecision = 'highp', switches: ProbeSwitches = {}): ProbeProgramSources {
+  const variant = variantFromModel(model, makeVariant({ precision, shading: switches.shading ?? 'cook-torrance', terms: switches.terms, mistakes: switches.mistakes }));
+  const { defines } = variantBuildOptions(variant);
+  return {
+    key: variantKey(variant),
+    vertex: buildShader('fullscreen.vert', { stage: 'vertex' }),
+    fragment: buildShader('probe/probe.frag', { stage: 'fragment', precision, defines }),
+  };
+}
+
+export type LutStrategy = 'ndf' | 'vndf';
+
+export interface DfgLutOptions {
+  size: number;
+  samples: number;
+  strategy: LutStrategy;
+  geometry: GeometryModel;
+}
+
+export function buildDfgLutShaders(o: DfgLutOptions): ProbeProgramSources {
+  const { defines } = variantBuildOptions(variantFromModel({ geometry: o.geometry }));
+  return {
+    key: `dfg/${o.geometry}/${o.strategy}/${o.samples}/${o.size}`,
+    vertex: buildShader('fullscreen.vert', { stage: 'vertex' }),
+    fragment: buildShader('ibl/dfgLut.frag', {
+      stage: 'fragment',
+      defines: {
+        BRDF_GEOMETRY: defines.BRDF_GEOMETRY!,
+        DFG_LUT_SIZE: String(o.size),
+        SPLIT_SUM_SAMPLES: String(o.samples),
+        SPLIT_SUM_STRATEGY: o.strategy === 'ndf' ? 'STRATEGY_NDF' : 'STRATEGY_VNDF',
+      },
+    }),
+  };
+}
