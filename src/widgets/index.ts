@@ -5,6 +5,7 @@
 import './pbr-material';
 import './pbr-lobe';
 import './pbr-energy';
+import './pbr-furnace';
 
 export { PbrMaterial } from './pbr-material';
 export type { MaterialReadout, PickDetail } from './pbr-material';
