@@ -308,7 +308,7 @@ test('bad attributes are clamped or refused with a visible message and a console
   expect(log.errors).toEqual([]);
 });
 
-test('Blinn-Phong comparison (lesson 2): its highlight peaks at F0 whatever the roughness', async ({ page }) => {
+test('Blinn-Phong comparison (lesson 2): its highlight peaks at k_s = 1 (white) on a dielectric whatever the roughness', async ({ page }) => {
   await page.goto(PAGE);
   const peaks: number[] = [];
   for (const roughness of ['0.3', '0.7']) {
@@ -324,11 +324,12 @@ test('Blinn-Phong comparison (lesson 2): its highlight peaks at F0 whatever the 
     expect(r.compare?.model).toBe('Blinn-Phong');
     peaks.push(r.compare!.peak.value);
   }
-  // Dielectric F0 = 0.04, plus the Lambert diffuse (1 - metallic) albedo / pi at the peak direction.
-  // The total peaks at the mirror (n.h = 1), where the highlight is F0 whatever the exponent.
+  // The legacy highlight colour of a dielectric is white (k_s = mix(1, albedo, metallic) = 1),
+  // plus the Lambert diffuse (1 - metallic) albedo / pi at the peak direction. The total peaks at
+  // the mirror (n.h = 1), where the highlight is k_s whatever the exponent.
   const diffuse = Y(hexToLinear('#d8b070')) / Math.PI;
-  expect(peaks[0]! - diffuse).toBeCloseTo(0.04, 9);
-  expect(peaks[1]! - diffuse).toBeCloseTo(0.04, 9);
+  expect(peaks[0]! - diffuse).toBeCloseTo(1, 9);
+  expect(peaks[1]! - diffuse).toBeCloseTo(1, 9);
   await expect(page.locator('#lobe .legend')).toContainText('Blinn-Phong');
 });
 
