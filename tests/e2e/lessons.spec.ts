@@ -2,7 +2,8 @@
  * Every lesson, as a reader meets it: the page loads with no console error, every
  * <pbr-material> on it renders (each is scrolled into view, since out-of-view widgets are not
  * drawn) and shows no bad-input message (a wrong attribute in a lesson shows up here), there is
- * one WebGL context, and axe-core finds no serious or critical violation.
+ * one WebGL context, and axe-core finds no serious or critical violation. The lesson's first
+ * material widget is a screenshot golden (what the reader sees first; byte-stable here).
  */
 import { expect, test } from '@playwright/test';
 import path from 'node:path';
@@ -34,6 +35,12 @@ for (const lesson of lessons) {
       expect(messages, `widget ${i} of ${lesson.slug}`).toEqual([]);
     }
     if (count) expect((await contextCounts(page)).webgl).toBe(1);
+    if (count) {
+      const first = page.locator('pbr-material').first();
+      await first.scrollIntoViewIfNeeded();
+      await waitIdle(page);
+      await expect(first).toHaveScreenshot(`${lesson.slug}-first-widget.png`);
+    }
     expect(await seriousAxeViolations(page)).toEqual([]);
     expect(log.errors).toEqual([]);
   });
