@@ -36,7 +36,8 @@ import { FURNACE_LISTS, FURNACE_SCHEMA, checkList, type FurnaceScalarName, type 
 import { heatGradientCss, heatTicks } from '../gl/furnace-heatmap';
 import { BACKGROUND } from '../gl/materialView';
 import { hexToLinear } from '../state/color';
-import { ParamStore, attributeToName, formatValue, type ChangeSource, type ParamSpec } from '../state/schema';
+import { ParamStore, attributeToName, formatValue, type ChangeSource } from '../state/schema';
+import { schemaControl, type Control } from './controls';
 
 /** Wall time one frame's batch of ground-truth samples aims at (the rest of the page stays responsive). */
 const BATCH_TARGET_MS = 30;
@@ -102,7 +103,7 @@ export class PbrFurnace extends HTMLElement implements RenderClient {
     progressBar: HTMLProgressElement; live: HTMLElement; legend: HTMLElement; messages: HTMLElement; controls: HTMLElement;
     numbers: HTMLTableSectionElement; pick: HTMLElement;
   };
-  private readonly inputs = new Map<FurnaceScalarName, HTMLInputElement | HTMLSelectElement>();
+  private readonly controls = new Map<FurnaceScalarName, Control>();
   private handle: ClientHandle | null = null;
   private unlistenRestore: (() => void) | null = null;
   private readonly autoId: string;
@@ -560,37 +561,9 @@ export class PbrFurnace extends HTMLElement implements RenderClient {
   }
 
   private controlFor(name: FurnaceScalarName): HTMLElement {
-    const spec: ParamSpec = FURNACE_SCHEMA[name];
-    const id = `c-${name}`;
-    const row = document.createElement('div');
-    row.className = `row ${spec.type}`;
-    const label = document.createElement('label');
-    label.htmlFor = id;
-    label.textContent = spec.label;
-    if (spec.help) label.title = spec.help;
-    let input: HTMLInputElement | HTMLSelectElement;
-    if (spec.type === 'enum') {
-      const sel = document.createElement('select');
-      for (const o of spec.options) sel.add(new Option(o.label, o.value));
-      sel.addEventListener('change', () => this.fromControl(name, sel.value));
-      input = sel;
-    } else {
-      const inp = document.createElement('input');
-      if (spec.type === 'boolean') {
-        inp.type = 'checkbox';
-        inp.addEventListener('change', () => this.fromControl(name, inp.checked));
-      } else {
-        inp.type = 'color';
-        inp.addEventListener('input', () => this.fromControl(name, inp.value));
-      }
-      input = inp;
-    }
-    input.id = id;
-    this.inputs.set(name, input);
-    if (spec.type === 'boolean') row.append(input, label);
-    else row.append(label, input);
-    this.syncControl(name);
-    return row;
+    const control = schemaControl(this.store, name, 'c', (value) => this.fromControl(name, value));
+    this.controls.set(name, control);
+    return control.row;
   }
 
   private fromControl(name: FurnaceScalarName, value: unknown): void {
@@ -599,11 +572,7 @@ export class PbrFurnace extends HTMLElement implements RenderClient {
   }
 
   private syncControl(name: FurnaceScalarName): void {
-    const input = this.inputs.get(name);
-    if (!input) return;
-    const value = this.store.values[name];
-    if (input instanceof HTMLInputElement && input.type === 'checkbox') input.checked = Boolean(value);
-    else if (input.value !== String(value)) input.value = String(value);
+    this.controls.get(name)?.sync();
   }
 
   private buildLegend(): void {

@@ -27,7 +27,8 @@ import {
   CONTROL_GROUPS, DEFAULT_CONTROLS, GROUP_LABELS, LINKABLE_TERMS, MATERIAL_SCHEMA, TERM_NAMES,
   type LinkableTerm, type MaterialParamName, type MaterialParams,
 } from '../state/material';
-import { ParamStore, attributeToName, formatValue, type ChangeSource, type ParamSpec } from '../state/schema';
+import { ParamStore, attributeToName, formatValue, type ChangeSource } from '../state/schema';
+import { schemaControl, type Control } from './controls';
 
 /** Degrees the light or camera moves per arrow key press. */
 const KEY_STEP_DEG = 5;
@@ -79,8 +80,7 @@ export class PbrMaterial extends HTMLElement implements RenderClient {
     stage: HTMLElement; marker: HTMLElement; badge: HTMLElement; caption: HTMLElement; status: HTMLElement;
     messages: HTMLElement; controls: HTMLElement; pick: HTMLElement; help: HTMLElement;
   };
-  private readonly inputs = new Map<MaterialParamName, HTMLInputElement | HTMLSelectElement>();
-  private readonly outputs = new Map<MaterialParamName, HTMLOutputElement>();
+  private readonly controls = new Map<MaterialParamName, Control>();
   private handle: ClientHandle | null = null;
   private linkedTerm: LinkableTerm | null = null;
   private pickState: { x: number; y: number; point: Vec3; n: Vec3; v: Vec3 } | null = null;
@@ -410,8 +410,7 @@ export class PbrMaterial extends HTMLElement implements RenderClient {
 
   private buildControls(): void {
     const host = this.els.controls;
-    this.inputs.clear();
-    this.outputs.clear();
+    this.controls.clear();
     host.replaceChildren();
     const compact = this.hasAttribute('compact');
     const selected = this.selectedControls();
@@ -432,49 +431,9 @@ export class PbrMaterial extends HTMLElement implements RenderClient {
   }
 
   private controlFor(name: MaterialParamName): HTMLElement {
-    const spec: ParamSpec = MATERIAL_SCHEMA[name];
-    const id = `c-${name}`;
-    const row = document.createElement('div');
-    row.className = `row ${spec.type}`;
-    const label = document.createElement('label');
-    label.htmlFor = id;
-    label.textContent = spec.label;
-    if (spec.help) label.title = spec.help;
-    let input: HTMLInputElement | HTMLSelectElement;
-    if (spec.type === 'enum') {
-      const sel = document.createElement('select');
-      for (const o of spec.options) sel.add(new Option(o.label, o.value));
-      sel.addEventListener('change', () => this.fromControl(name, sel.value));
-      input = sel;
-    } else {
-      const inp = document.createElement('input');
-      if (spec.type === 'number') {
-        inp.type = 'range';
-        inp.min = String(spec.min);
-        inp.max = String(spec.max);
-        inp.step = String(spec.step);
-        inp.addEventListener('input', () => this.fromControl(name, inp.valueAsNumber));
-      } else if (spec.type === 'boolean') {
-        inp.type = 'checkbox';
-        inp.addEventListener('change', () => this.fromControl(name, inp.checked));
-      } else {
-        inp.type = 'color';
-        inp.addEventListener('input', () => this.fromControl(name, inp.value));
-      }
-      input = inp;
-    }
-    input.id = id;
-    this.inputs.set(name, input);
-    if (spec.type === 'boolean') {
-      row.append(input, label);
-    } else {
-      const out = document.createElement('output');
-      out.htmlFor.add(id);
-      this.outputs.set(name, out);
-      row.append(label, input, out);
-    }
-    this.syncControl(name);
-    return row;
+    const control = schemaControl(this.store, name, 'c', (value) => this.fromControl(name, value));
+    this.controls.set(name, control);
+    return control.row;
   }
 
   private dragModeControl(): HTMLElement {
@@ -509,17 +468,7 @@ export class PbrMaterial extends HTMLElement implements RenderClient {
   }
 
   private syncControl(name: MaterialParamName): void {
-    const input = this.inputs.get(name);
-    const spec: ParamSpec = MATERIAL_SCHEMA[name];
-    const value = this.store.values[name];
-    const text = formatValue(spec, value);
-    if (input) {
-      if (input instanceof HTMLInputElement && input.type === 'checkbox') input.checked = Boolean(value);
-      else if (input.value !== String(value)) input.value = String(value);
-      if (spec.type === 'number') input.setAttribute('aria-valuetext', text);
-    }
-    const out = this.outputs.get(name);
-    if (out) out.textContent = text;
+    this.controls.get(name)?.sync();
   }
 
   // ---- pointer and keyboard ------------------------------------------------------------------

@@ -1,10 +1,10 @@
 /**
  * DOM helpers shared by the plot widgets (<pbr-lobe>, <pbr-energy>): SVG element creation, the
- * schema-driven controls (the same markup as <pbr-material>'s), the message list and the CSV
+ * schema-driven controls (re-exported from ./controls), the message list and the CSV
  * download. The numbers and geometry they show come from src/plots, which has no DOM.
  */
 import PLOT_CSS from './plots.css?inline';
-import { formatValue, type ParamSpec, type ParamStore, type Schema } from '../state/schema';
+export { schemaControl, type Control } from './controls';
 
 export const PLOT_STYLES: string = PLOT_CSS;
 
@@ -46,78 +46,6 @@ export function percent(x: number, decimals = 1): string {
 export function signed(x: number, decimals = 1): string {
   const s = Math.abs(x).toFixed(decimals);
   return Number(s) === 0 ? s : `${x < 0 ? '−' : '+'}${s}`;
-}
-
-export interface Control {
-  row: HTMLElement;
-  /** show the store's current value */
-  sync(): void;
-}
-
-/**
- * One labelled control for a schema parameter, as <pbr-material> builds them: a range with an
- * <output> for numbers, a select for enums, a checkbox for booleans, a colour input for colours.
- * User input goes to `onInput(value)`; `sync` puts a refused or clamped value back.
- */
-export function schemaControl<S extends Schema>(
-  store: ParamStore<S>,
-  name: keyof S & string,
-  idPrefix: string,
-  onInput: (value: unknown) => void,
-): Control {
-  const spec: ParamSpec = store.schema[name]!;
-  const id = `${idPrefix}-${name}`;
-  const row = document.createElement('div');
-  row.className = `row ${spec.type}`;
-  const label = document.createElement('label');
-  label.htmlFor = id;
-  label.textContent = spec.label;
-  if (spec.help) label.title = spec.help;
-  let input: HTMLInputElement | HTMLSelectElement;
-  if (spec.type === 'enum') {
-    const sel = document.createElement('select');
-    for (const o of spec.options) sel.add(new Option(o.label, o.value));
-    sel.addEventListener('change', () => onInput(sel.value));
-    input = sel;
-  } else {
-    const inp = document.createElement('input');
-    if (spec.type === 'number') {
-      inp.type = 'range';
-      inp.min = String(spec.min);
-      inp.max = String(spec.max);
-      inp.step = String(spec.step);
-      inp.addEventListener('input', () => onInput(inp.valueAsNumber));
-    } else if (spec.type === 'boolean') {
-      inp.type = 'checkbox';
-      inp.addEventListener('change', () => onInput(inp.checked));
-    } else {
-      inp.type = 'color';
-      inp.addEventListener('input', () => onInput(inp.value));
-    }
-    input = inp;
-  }
-  input.id = id;
-  input.dataset.param = name;
-  let out: HTMLOutputElement | null = null;
-  if (spec.type === 'boolean') {
-    row.append(input, label);
-  } else if (spec.type === 'enum') {
-    row.append(label, input);
-  } else {
-    out = document.createElement('output');
-    out.htmlFor.add(id);
-    row.append(label, input, out);
-  }
-  const sync = () => {
-    const value = store.values[name];
-    const text = formatValue(spec, value);
-    if (input instanceof HTMLInputElement && input.type === 'checkbox') input.checked = Boolean(value);
-    else if (input.value !== String(value)) input.value = String(value);
-    if (spec.type === 'number') input.setAttribute('aria-valuetext', text);
-    if (out) out.textContent = spec.type === 'color' ? String(value) : text;
-  };
-  sync();
-  return { row, sync };
 }
 
 export function fieldset(legendText: string, children: HTMLElement[]): HTMLFieldSetElement {
