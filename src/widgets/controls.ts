@@ -75,3 +75,22 @@ export function schemaControl<S extends Schema>(
   sync();
   return { row, sync };
 }
+
+/** Attributes any HTML element may carry: never reported as unknown widget attributes. */
+export const GLOBAL_ATTRIBUTE = /^(id|class|style|title|hidden|lang|dir|slot|part|tabindex|inert|translate|is|aria-.*|data-.*|on.*)$/;
+
+/** The attributes of `el` that are neither the widget's own (`known`) nor global HTML ones. */
+export function unknownAttributes(el: Element, known: readonly string[]): string[] {
+  const own = new Set(known);
+  return el.getAttributeNames().filter((a) => !own.has(a) && !GLOBAL_ATTRIBUTE.test(a));
+}
+
+/** Show `messages` in a widget's message box (a container with a <ul>), hidden when empty. */
+export function renderMessageBox(box: HTMLElement, messages: readonly string[]): void {
+  box.querySelector('ul')!.replaceChildren(...messages.map((m) => {
+    const li = document.createElement('li');
+    li.textContent = m;
+    return li;
+  }));
+  box.hidden = messages.length === 0;
+}

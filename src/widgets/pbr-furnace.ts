@@ -37,7 +37,7 @@ import { heatGradientCss, heatTicks } from '../gl/furnace-heatmap';
 import { BACKGROUND } from '../gl/materialView';
 import { hexToLinear } from '../state/color';
 import { ParamStore, attributeToName, formatValue, type ChangeSource } from '../state/schema';
-import { schemaControl, type Control } from './controls';
+import { renderMessageBox, schemaControl, unknownAttributes, type Control } from './controls';
 
 /** Wall time one frame's batch of ground-truth samples aims at (the rest of the page stays responsive). */
 const BATCH_TARGET_MS = 30;
@@ -81,7 +81,6 @@ export interface SpherePixelValues {
 
 const NAME_BY_ATTRIBUTE = attributeToName(FURNACE_SCHEMA);
 const LIST_ATTRIBUTES: readonly ListName[] = ['roughness', 'metallic'];
-const GLOBAL_ATTRIBUTE = /^(id|class|style|title|hidden|lang|dir|slot|part|tabindex|inert|translate|is|aria-.*|data-.*|on.*)$/;
 const CONTROLLED: readonly FurnaceScalarName[] = ['multiScatter', 'view', 'geometry', 'albedo'];
 let instanceCounter = 0;
 
@@ -530,19 +529,12 @@ export class PbrFurnace extends HTMLElement implements RenderClient {
   }
 
   private renderMessages(): void {
-    const box = this.els.messages;
-    const messages = this.messages;
-    box.querySelector('ul')!.replaceChildren(...messages.map((m) => {
-      const li = document.createElement('li');
-      li.textContent = m;
-      return li;
-    }));
-    box.hidden = messages.length === 0;
+    renderMessageBox(this.els.messages, this.messages);
   }
 
   private checkUnknownAttributes(): void {
     const known = new Set<string>(PbrFurnace.observedAttributes);
-    const unknown = this.getAttributeNames().filter((a) => !known.has(a) && !GLOBAL_ATTRIBUTE.test(a));
+    const unknown = unknownAttributes(this, PbrFurnace.observedAttributes);
     const message = unknown.length
       ? `${unknown.join(', ')} ${unknown.length > 1 ? 'are not attributes' : 'is not an attribute'} of <pbr-furnace> (it takes ${[...known].join(', ')}); ignored.`
       : null;

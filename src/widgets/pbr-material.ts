@@ -28,7 +28,7 @@ import {
   type LinkableTerm, type MaterialParamName, type MaterialParams,
 } from '../state/material';
 import { ParamStore, attributeToName, formatValue, type ChangeSource } from '../state/schema';
-import { schemaControl, type Control } from './controls';
+import { renderMessageBox, schemaControl, unknownAttributes, type Control } from './controls';
 
 /** Degrees the light or camera moves per arrow key press. */
 const KEY_STEP_DEG = 5;
@@ -66,7 +66,6 @@ export interface MaterialReadout {
 const NAME_BY_ATTRIBUTE = attributeToName(MATERIAL_SCHEMA);
 const EXTRA_ATTRIBUTES = ['compact', 'controls', 'label'] as const;
 /** Attributes any element may carry; anything else that is not ours is reported as a typo. */
-const GLOBAL_ATTRIBUTE = /^(id|class|style|title|hidden|lang|dir|slot|part|tabindex|inert|translate|is|aria-.*|data-.*|on.*)$/;
 let instanceCounter = 0;
 
 export class PbrMaterial extends HTMLElement implements RenderClient {
@@ -313,14 +312,7 @@ export class PbrMaterial extends HTMLElement implements RenderClient {
   }
 
   private renderMessages(): void {
-    const box = this.els.messages;
-    const messages = this.messages;
-    box.querySelector('ul')!.replaceChildren(...messages.map((m) => {
-      const li = document.createElement('li');
-      li.textContent = m;
-      return li;
-    }));
-    box.hidden = messages.length === 0;
+    renderMessageBox(this.els.messages, this.messages);
   }
 
   private renderPick(): void {
@@ -373,7 +365,7 @@ export class PbrMaterial extends HTMLElement implements RenderClient {
   /** An attribute that is neither ours nor global is most likely a typo: say so, with a guess. */
   private checkUnknownAttributes(): void {
     const known = new Set<string>(PbrMaterial.observedAttributes);
-    const unknown = this.getAttributeNames().filter((a) => !known.has(a) && !GLOBAL_ATTRIBUTE.test(a));
+    const unknown = unknownAttributes(this, PbrMaterial.observedAttributes);
     const message = unknown.length
       ? unknown.map((a) => `${a} is not an attribute of <pbr-material>${suggest(a, known)}`).join('; ') + '; ignored.'
       : null;
