@@ -37,3 +37,4 @@ import { F_Dielectric } from './F_Dielectric';
 export function fresnelDielectric(cosTheta: number, eta: number): number {
   return F_Dielectric(cosTheta, eta);
 }
+export { directionalReflectance } from './integrate/reflectance';

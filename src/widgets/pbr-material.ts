@@ -15,8 +15,8 @@
  * A pick fires `pbr-pick` (bubbles, composed) with `detail: PickDetail`.
  */
 import type { WebGLRenderer } from 'three';
-import type { BrdfTerms, Material, ResolvedModel, Vec3 } from '../brdf/index';
-import { evaluateTerms, specularF0, alphaFromRoughness } from '../brdf/index';
+import type { BrdfTerms, BrdfValue, Material, ResolvedModel, Vec3 } from '../brdf/index';
+import { evaluateTerms, evaluateBrdf, evaluateBlinnPhong, directionalReflectance, specularF0, alphaFromRoughness } from '../brdf/index';
 import { getPageRenderer, type ClientHandle, type RenderClient } from '../gl/renderer';
 import { MaterialView, directionFromAngles } from '../gl/materialView';
 import {
@@ -47,8 +47,17 @@ export interface PickDetail {
   l: Vec3;
   material: Material;
   model: ResolvedModel;
+  /** The shading model the sphere shows ('blinn-phong' is the legacy baseline of lesson 2). */
+  shading: 'cook-torrance' | 'blinn-phong';
   /** The reference terms at (n, v, l), or null where the BRDF is zero (light below the horizon). */
   terms: BrdfTerms | null;
+  /** f_r at (n, v, l) as the sphere computes it: Cook-Torrance (= terms) or legacy Blinn-Phong. */
+  lobes: BrdfValue;
+  /**
+   * R(v) = integral f_r (n.l) dω_l per channel: the fraction of uniform white light this point
+   * reflects toward the viewer (energy conservation: <= 1), from the TS reference.
+   */
+  reflectance: Vec3;
 }
 
 export interface MaterialReadout {
@@ -64,6 +73,9 @@ export interface MaterialReadout {
 }
 
 const NAME_BY_ATTRIBUTE = attributeToName(MATERIAL_SCHEMA);
+
+/** phi steps of the picked point's R(v) integral: ~1e-5 accurate, ~10 ms per pick here. */
+const PICK_REFLECTANCE_PHI_STEPS = 64;
 const EXTRA_ATTRIBUTES = ['compact', 'controls', 'label'] as const;
 /** Attributes any element may carry; anything else that is not ours is reported as a typo. */
 let instanceCounter = 0;
@@ -279,7 +291,16 @@ export class PbrMaterial extends HTMLElement implements RenderClient {
     const model = modelFromParams(p);
     const l = directionFromAngles(p.lightAzimuth, p.lightElevation);
     const terms = evaluateTerms(material, s.n, s.v, l, model);
-    this.pickDetail = { canvas: { x: s.x, y: s.y }, point: s.point, n: s.n, v: s.v, l, material, model, terms };
+    const shading = p.shading;
+    const brdf = (toLight: Vec3): BrdfValue => shading === 'blinn-phong'
+      ? evaluateBlinnPhong(material, s.n, s.v, toLight)
+      : evaluateBrdf(material, s.n, s.v, toLight, model);
+    const total = (toLight: Vec3): Vec3 => {
+      const f = brdf(toLight);
+      return [f.diffuse[0] + f.specular[0], f.diffuse[1] + f.specular[1], f.diffuse[2] + f.specular[2]];
+    };
+    const reflectance = directionalReflectance(total, s.n, s.v, alphaFromRoughness(material.roughness), PICK_REFLECTANCE_PHI_STEPS);
+    this.pickDetail = { canvas: { x: s.x, y: s.y }, point: s.point, n: s.n, v: s.v, l, material, model, shading, terms, lobes: brdf(l), reflectance };
     const m = this.els.marker;
     m.style.left = `${s.x}px`;
     m.style.top = `${s.y}px`;
@@ -328,7 +349,15 @@ export class PbrMaterial extends HTMLElement implements RenderClient {
       ['n', vec(d.n)], ['v', vec(d.v)], ['l', vec(d.l)],
     ];
     const t = d.terms;
-    if (t) {
+    if (t && d.shading === 'blinn-phong') {
+      rows.push(
+        ['h', vec(t.h)],
+        ['n·l, n·v', `${t.NdotL.toFixed(3)}, ${t.NdotV.toFixed(3)}`],
+        ['n·h', t.NdotH.toFixed(3)],
+        ['diffuse f_d (r, g, b)', rgb(d.lobes.diffuse), 'diffuse'],
+        ['highlight k_s (n·h)^s (r, g, b)', rgb(d.lobes.specular), 'specular'],
+      );
+    } else if (t) {
       rows.push(
         ['h', vec(t.h)],
         ['n·l, n·v', `${t.NdotL.toFixed(3)}, ${t.NdotV.toFixed(3)}`],
@@ -342,10 +371,12 @@ export class PbrMaterial extends HTMLElement implements RenderClient {
         ['specular f_s (r, g, b)', rgb(t.specular), 'specular'],
       );
     }
+    rows.push(['reflected energy R(v), white light = 1 (r, g, b)', rgb(d.reflectance)]);
     const table = document.createElement('table');
     const caption = document.createElement('caption');
+    const model = d.shading === 'blinn-phong' ? 'legacy Blinn-Phong: no D, G or F' : 'TS reference';
     caption.textContent = t
-      ? 'Picked point (TS reference, key light; values per steradian where a BRDF)'
+      ? `Picked point (${model}, key light; values per steradian where a BRDF)`
       : 'Picked point: the light is below the horizon, so the BRDF is zero';
     table.append(caption);
     for (const [label, value, term] of rows) {

@@ -144,6 +144,39 @@ test.describe('pixel picking', () => {
     expect(second.terms.D).not.toBeCloseTo(first.terms.D, 3);
   });
 
+  test('picking a legacy Blinn-Phong sphere reads its own lobes and a reflected energy above 1 (lesson 2)', async ({ page }) => {
+    await page.goto('/tests/e2e/fixtures/two.html');
+    await waitIdle(page);
+    await page.evaluate(() => {
+      const el = document.querySelector<PbrMaterial>('#a')!;
+      el.setAttribute('albedo', '#ffffff');
+      el.setAttribute('metallic', '0');
+      el.setAttribute('roughness', '0.6');
+    });
+    const canvas = page.locator('#a canvas');
+    const box = (await canvas.boundingBox())!;
+    await canvas.click({ position: { x: box.width / 2, y: box.height / 2 } });
+    const ct = (await readout(page, '#a')).pick;
+    await page.evaluate(() => document.querySelector<PbrMaterial>('#a')!.setAttribute('shading', 'blinn-phong'));
+    const bp = (await readout(page, '#a')).pick;
+    expect(bp.shading).toBe('blinn-phong');
+    // The lobes are the reference's legacy model at the picked inputs, not Cook-Torrance's terms.
+    const ref = await page.evaluate(async ([n, v, l]) => {
+      const brdf = await import('/src/brdf/index.ts' as string) as typeof import('../../src/brdf/index.ts');
+      return brdf.evaluateBlinnPhong({ albedo: [1, 1, 1], metallic: 0, roughness: 0.6 }, n, v, l);
+    }, [bp.n, bp.v, bp.l] as const);
+    for (let i = 0; i < 3; i++) expect(bp.lobes.specular[i]).toBeCloseTo(ref.specular[i]!, 12);
+    // Energy: the white Cook-Torrance dielectric keeps R(v) <= 1 (Lambert's 1 less what the
+    // specular takes, plus the specular); unnormalised Blinn-Phong adds a highlight of weight 1
+    // on top of a full diffuse and reflects about 2.3 times the light (lesson 2's table).
+    expect(ct.reflectance[0]).toBeLessThanOrEqual(1);
+    expect(ct.reflectance[0]).toBeGreaterThan(0.9);
+    expect(bp.reflectance[0]).toBeGreaterThan(2);
+    const panel = page.locator('#a').getByRole('region', { name: 'Picked point' });
+    await expect(panel.getByRole('row', { name: /^reflected energy/ })).toContainText(bp.reflectance[0].toFixed(3).slice(0, 4));
+    await expect(panel.getByRole('row', { name: /^D / })).toHaveCount(0);
+  });
+
   test('a click off the sphere picks nothing and says so', async ({ page }) => {
     await page.goto('/tests/e2e/fixtures/two.html');
     await waitIdle(page);

@@ -179,3 +179,32 @@ describe('split-sum limits (Karis 2013)', () => {
     expect(directionalAlbedo(Number.NaN, 0.5)).toBe(0);
   });
 });
+
+import { directionalReflectance, evaluateBlinnPhong, averageAlbedo as averageAlbedoOf } from '../../src/brdf/index';
+describe('directional reflectance R(v) of a whole material', () => {
+  test('white Lambert reflects exactly everything; a white metal reflects its specular albedo', () => {
+    const lambert = directionalReflectance(() => [1 / Math.PI, 1 / Math.PI, 1 / Math.PI], N, dir(0.6, 0.4), 0.5);
+    expect(Math.abs(lambert[0] - 1)).toBeLessThan(1e-6);
+    for (const r of [0.05, 0.5, 1]) for (const mu of [0.1, 0.7]) {
+      const m = { ...WHITE_METAL, roughness: r };
+      const R = directionalReflectance((l) => evaluateBrdf(m, N, dir(mu, 0), l).specular, N, dir(mu, 0), alphaFromRoughness(r));
+      // The same integral as directionalAlbedo by another method; 1e-4 is the API's accuracy.
+      expect(Math.abs(R[0] - directionalAlbedo(mu, r))).toBeLessThan(1e-4);
+    }
+  });
+  test('any normal: the frame is built around n', () => {
+    const n: Vec3 = [0.6, 0, 0.8], v: Vec3 = [0, 0.6, 0.8];
+    const R = directionalReflectance(() => [1 / Math.PI, 0, 0], n, v, 0.3);
+    expect(Math.abs(R[0] - 1)).toBeLessThan(1e-6);
+    expect(directionalReflectance(() => [1, 1, 1], N, [0, 0, -1], 0.3)).toEqual([0, 0, 0]);
+  });
+  test('legacy Blinn-Phong on a white dielectric reflects more than it receives (lesson 2)', () => {
+    const m = { albedo: [1, 1, 1] as Vec3, metallic: 0, roughness: 0.6 };
+    const v: Vec3 = [0, 0, 1];
+    const bp = directionalReflectance((l) => { const f = evaluateBlinnPhong(m, N, v, l); return [f.diffuse[0] + f.specular[0], 0, 0]; }, N, v, alphaFromRoughness(0.6));
+    expect(bp[0]).toBeGreaterThan(2);
+    const ct = directionalReflectance((l) => { const f = evaluateBrdf(m, N, v, l); return [f.diffuse[0] + f.specular[0], 0, 0]; }, N, v, alphaFromRoughness(0.6));
+    expect(ct[0]).toBeLessThanOrEqual(1);
+    expect(averageAlbedoOf(0.6)).toBeLessThan(1);
+  });
+});

@@ -1,6 +1,6 @@
 /** Shared test helpers: seeded directions, an independent path tracer's GGX, and integrators. */
 import type { Vec3 } from '../../src/brdf/index';
-import { gaussLegendre, mulberry32 } from '../../src/brdf/index';
+import { directionalReflectance, gaussLegendre, mulberry32 } from '../../src/brdf/index';
 
 export const WHITE_METAL = { albedo: [1, 1, 1] as Vec3, metallic: 1 };
 export const N: Vec3 = [0, 0, 1];
@@ -85,38 +85,11 @@ export function integrateHalfVectors(integrand: (h: Vec3) => number, alpha: numb
 }
 
 /**
- * Specular albedo by brute-force integration of a BRDF over l, through the half-vector Jacobian
- * dω_l = 4 (v.h) dω_h. For each phi the horizon (l.z = 0) is located by bisection, so no Gauss
- * panel straddles the kink where the integrand drops to zero.
+ * Specular albedo by brute-force integration of a BRDF over l (src/brdf's directionalReflectance:
+ * half vectors, horizon by bisection), a different method from the split-sum quadrature.
  */
 export function albedoByHalfVectors(f: (v: Vec3, l: Vec3) => number, v: Vec3, alpha: number, phiSteps = 256): number {
-  const reflected = (h: Vec3): Vec3 => {
-    const VdotH = v[0] * h[0] + v[1] * h[1] + v[2] * h[2];
-    return [2 * VdotH * h[0] - v[0], 2 * VdotH * h[1] - v[1], 2 * VdotH * h[2] - v[2]];
-  };
-  let sum = 0;
-  for (let k = 0; k < phiSteps; k++) {
-    const phi = (2 * Math.PI * (k + 0.5)) / phiSteps;
-    const horizon = bisect((theta) => reflected(dir(Math.cos(theta), phi))[2], 0, Math.PI / 2);
-    sum += gaussPanels((theta) => {
-      const h = dir(Math.cos(theta), phi);
-      const VdotH = v[0] * h[0] + v[1] * h[1] + v[2] * h[2];
-      const l = reflected(h);
-      if (VdotH <= 0 || l[2] <= 0) return 0;
-      return f(v, l) * l[2] * 4 * VdotH * Math.sin(theta);
-    }, clusteredEdges(alpha, horizon));
-  }
-  return (sum * 2 * Math.PI) / phiSteps;
-}
-
-/** The root of g on [a, b], where g(a) > 0 >= g(b), to machine precision. */
-function bisect(g: (x: number) => number, a: number, b: number): number {
-  for (let i = 0; i < 100; i++) {
-    const m = (a + b) / 2;
-    if (g(m) > 0) a = m;
-    else b = m;
-  }
-  return a;
+  return directionalReflectance((l) => [f(v, l), 0, 0], N, v, alpha, phiSteps, 24)[0];
 }
 
 /** Integral over the hemisphere of g(l) dω_l for smooth g (Gauss in cos theta, trapezoid in phi). */
