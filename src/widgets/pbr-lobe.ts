@@ -11,7 +11,10 @@
  * Attributes (CONTRACTS.md): roughness, metallic, albedo (#rrggbb sRGB), theta (view angle, deg),
  * phi (slice, deg), shading, geometry, fresnel, diffuse, multi-scatter, quantity (fr-cos|fr),
  * scale (linear|log), channel, compare ("geometry:..." "fresnel:exact" "shading:blinn-phong"),
- * follow-pick (boolean, or the id of the <pbr-material> to follow), compact.
+ * follow-pick (boolean, or the id of the <pbr-material> to follow), compact,
+ * view (2d|3d|both; default 2d): the 3D view (Lobe3dView below) is the same lobe over the whole
+ * hemisphere as a three.js surface in the page's one WebGL context. The view switch is shown
+ * when the element has a `view` attribute (so a plain 2D lobe looks as it always did).
  * A user change fires `change` (detail: the readout). `readout` holds the plotted numbers.
  */
 import { resolveModel, type Material } from '../brdf';
@@ -24,6 +27,10 @@ import { LOBE_FRAME, angleTicks, gridArcPath, polarPoint, radialAxis, radialPath
 import { toHexColor } from '../plots/color';
 import { toCsv } from '../plots/csv';
 import type { PickDetail } from './pbr-material';
+import type { WebGLRenderer } from 'three';
+import { getPageRenderer, type ClientHandle, type RenderClient } from '../gl/renderer';
+import { Lobe3dScene } from '../gl/lobe3dView';
+import { buildLobeMesh, signedIncidenceAngle, type LobeMesh } from '../plots/lobe3d';
 import {
   PLOT_STYLES, downloadText, fieldset, renderMessages, schemaControl, setAttrs, sig, signed, svgEl, svgPoint, svgText,
   type Control,
@@ -32,7 +39,24 @@ import {
 type LobeParamName = keyof typeof LOBE_SCHEMA & string;
 
 const NAME_BY_ATTRIBUTE = attributeToName(LOBE_SCHEMA);
-const EXTRA_ATTRIBUTES = ['compare', 'follow-pick', 'compact'] as const;
+const EXTRA_ATTRIBUTES = ['compare', 'follow-pick', 'compact', 'view'] as const;
+
+export type LobeViewMode = '2d' | '3d' | 'both';
+const VIEW_MODES: readonly { value: LobeViewMode; label: string }[] = [
+  { value: '2d', label: '2D plot' },
+  { value: '3d', label: '3D surface' },
+  { value: 'both', label: 'Both' },
+];
+
+/** Styles of the 3D view (the shared plots.css covers the rest). */
+const VIEW3D_STYLES = `
+.view3d { position: relative; width: 100%; max-width: 680px; }
+.view3d canvas { display: block; width: 100%; aspect-ratio: 4 / 3; border-radius: 4px; touch-action: none; }
+.view3d canvas:focus-visible { outline: 2px solid #1a73e8; outline-offset: 2px; }
+.view3d .key3d { margin: 0.25rem 0 0; font-size: 0.85em; }
+.view3d .key3d span { display: inline-block; width: 0.8em; height: 0.8em; margin: 0 0.25em 0 0.75em; vertical-align: -0.05em; border: 1px solid #777; }
+[hidden] { display: none !important; }
+.view-switch { display: flex; gap: 0.4rem; align-items: center; }`;
 
 /** Comparison presets offered in the picker (any other compare attribute is shown as "custom"). */
 const COMPARE_PRESETS: readonly { value: string; label: string }[] = [
@@ -81,7 +105,10 @@ export class PbrLobe extends HTMLElement {
 
   private readonly store = new ParamStore(LOBE_SCHEMA);
   private readonly root: ShadowRoot;
-  private readonly view: PolarLobeView;
+  private readonly polarView: PolarLobeView;
+  private readonly view3d: Lobe3dView;
+  private viewSelect: HTMLSelectElement | null = null;
+  private viewMode: LobeViewMode = '2d';
   private readonly els: { messages: HTMLElement; readout: HTMLElement; controls: HTMLElement; legend: HTMLElement };
   private readonly controls = new Map<string, Control>();
   private compareSelect: HTMLSelectElement | null = null;
@@ -98,40 +125,56 @@ export class PbrLobe extends HTMLElement {
   constructor() {
     super();
     this.root = this.attachShadow({ mode: 'open' });
-    this.root.innerHTML = `<style>${PLOT_STYLES}</style>
+    this.root.innerHTML = `<style>${PLOT_STYLES}${VIEW3D_STYLES}</style>
       <div class="frame">
         <div class="plot-wrap"></div>
+        <div class="view3d" hidden>
+          <canvas tabindex="0" role="img" aria-describedby="${this.uid}-help3d"></canvas>
+          <p class="key3d" aria-hidden="true"><span style="background:#fff"></span>n<span style="background:#56b4e9"></span>v<span style="background:#e69f00"></span>mirror<span style="background:linear-gradient(90deg,#440154,#21908d,#fde725)"></span>low to high value</p>
+          <p id="${this.uid}-help3d" class="sr-only">Arrow keys or dragging orbit the camera.</p>
+          <div class="theta3d" hidden></div>
+        </div>
         <ul class="legend"></ul>
         <p class="readout"></p>
         <ul class="messages" role="status" hidden></ul>
-        <div class="actions"><button type="button" class="csv">Download CSV</button></div>
+        <div class="actions"><button type="button" class="csv">Download CSV</button>
+          <span class="view-switch"><label for="${this.uid}-view">View</label><select id="${this.uid}-view"></select></span></div>
         <div class="controls"></div>
       </div>`;
     const q = <T extends Element>(sel: string) => this.root.querySelector(sel) as T;
     this.els = { messages: q('.messages'), readout: q('.readout'), controls: q('.controls'), legend: q('.legend') };
-    this.view = new PolarLobeView(q<HTMLElement>('.plot-wrap'), this.uid, {
+    this.polarView = new PolarLobeView(q<HTMLElement>('.plot-wrap'), this.uid, {
       setTheta: (deg, source) => this.userSet('theta', deg, source),
       stepTheta: (delta, source) => this.userSet('theta', this.store.values.theta + delta, source),
       thetaTo: (deg, source) => this.userSet('theta', deg, source),
     });
+    this.view3d = new Lobe3dView(q<HTMLElement>('.view3d'), this.uid);
+    this.installViewSwitch(q<HTMLElement>('.view-switch'));
     q<HTMLButtonElement>('.csv').addEventListener('click', () => this.downloadCsv());
     this.store.onChange((c) => this.onParamChange(c.name as LobeParamName, c.source));
     this.store.onMessages(() => this.renderMessages());
     this.buildControls();
+    this.buildThetaControl(q<HTMLElement>('.theta3d'));
   }
 
   connectedCallback(): void {
     document.addEventListener('pbr-pick', this.onPick);
+    this.view3d.setEnabled(this.viewMode !== '2d');
     this.invalidate();
   }
 
   disconnectedCallback(): void {
     document.removeEventListener('pbr-pick', this.onPick);
+    this.view3d.setEnabled(false);
   }
 
   attributeChangedCallback(attr: string, _old: string | null, value: string | null): void {
     if (attr === 'compare') {
       this.setCompare(value);
+      return;
+    }
+    if (attr === 'view') {
+      this.applyViewMode(value);
       return;
     }
     if (attr === 'follow-pick' || attr === 'compact') return;
@@ -177,6 +220,22 @@ export class PbrLobe extends HTMLElement {
 
   set compare(text: string) {
     this.setAttribute('compare', text);
+  }
+
+  /** Which views are shown: the 2D polar plot, the 3D surface, or both. */
+  get view(): LobeViewMode {
+    return this.viewMode;
+  }
+
+  set view(mode: LobeViewMode) {
+    this.setAttribute('view', mode);
+  }
+
+  /** What the 3D view shows (null while it is off): its mesh peak and camera. For tests. */
+  get view3dState(): Lobe3dState | null {
+    if (this.viewMode === '2d') return null;
+    this.flush();
+    return this.view3d.state();
   }
 
   get followPick(): boolean {
@@ -299,7 +358,8 @@ export class PbrLobe extends HTMLElement {
     const plot = buildLobePlot(this.input());
     this.plot = plot;
     const state: LobeViewState = { scale: this.store.values.scale, pickedLight: this.pickedLight };
-    this.view.render(plot, state);
+    this.polarView.render(plot, state);
+    this.view3d.render(plot, state);
     this.renderLegend(plot);
     this.renderReadoutText(plot);
     if (this.pendingChange) {
@@ -402,6 +462,32 @@ export class PbrLobe extends HTMLElement {
       sel.add(o);
     }
     sel.value = this.compareText;
+  }
+
+  /** In 3D-only mode the 2D plot's handle of v is hidden: a slider sets the view angle instead. */
+  private buildThetaControl(host: HTMLElement): void {
+    const c = schemaControl(this.store, 'theta', this.uid, (v) => this.userSet('theta', v, 'control'));
+    this.controls.set('theta', c);
+    host.append(c.row);
+  }
+
+  private installViewSwitch(wrap: HTMLElement): void {
+    const sel = wrap.querySelector('select')!;
+    for (const m of VIEW_MODES) sel.add(new Option(m.label, m.value));
+    sel.addEventListener('change', () => this.setAttribute('view', sel.value));
+    this.viewSelect = sel;
+  }
+
+  private applyViewMode(raw: string | null): void {
+    const mode = VIEW_MODES.find((m) => m.value === raw)?.value ?? '2d';
+    if (raw !== null && mode !== raw) console.warn(`[pbr] <pbr-lobe> view="${raw}" is not 2d, 3d or both; showing 2d.`);
+    this.viewMode = mode;
+    if (this.viewSelect) this.viewSelect.value = mode;
+    (this.root.querySelector('.plot-wrap') as HTMLElement).hidden = mode === '3d';
+    this.els.legend.hidden = mode === '3d'; // the legend names the 2D curves
+    (this.root.querySelector('.theta3d') as HTMLElement).hidden = mode !== '3d';
+    this.view3d.setEnabled(mode !== '2d' && this.isConnected);
+    if (mode !== '2d') this.invalidate();
   }
 
   private downloadCsv(): void {
@@ -615,6 +701,171 @@ class PolarLobeView implements LobeView {
       if (!act) return;
       e.preventDefault();
       act();
+    });
+  }
+}
+
+/** Degrees the 3D camera turns per arrow key press, and per pixel of drag. */
+const ORBIT_KEY_STEP_DEG = 10;
+const ORBIT_DRAG_DEG_PER_PX = 0.5;
+/** Camera elevation range: from just above the surface to straight down the normal. */
+const ORBIT_ELEVATION_RANGE: [number, number] = [-10, 89];
+
+export interface Lobe3dState {
+  /** direction of the mesh vertex of largest total value (lobe frame, n = +z) and its value */
+  peak: { direction: [number, number, number]; value: number; polarDeg: number; azimuthDeg: number };
+  /** signed angle of the peak vertex in the plane of incidence (deg), NaN if it is out of that plane */
+  peakIncidenceDeg: number;
+  rows: number;
+  cols: number;
+  camera: { azimuth: number; elevation: number };
+  label: string;
+  /** times the scene's mesh was rebuilt */
+  rebuilds: number;
+}
+
+/**
+ * The 3D view: the lobe over the hemisphere (src/plots/lobe3d.ts) as a three.js surface drawn by
+ * the page's one renderer. It rebuilds its mesh only when the lobe's parameters or scale change
+ * (not for a comparison model or a picked light, which it does not show), and asks the renderer
+ * for a draw only then or when the camera moves: zero draws while idle.
+ */
+class Lobe3dView implements LobeView, RenderClient {
+  readonly canvas: HTMLCanvasElement;
+  readonly renderId: string;
+  private readonly scene = new Lobe3dScene();
+  private handle: ClientHandle | null = null;
+  private mesh: LobeMesh | null = null;
+  private key = '';
+  private last: { plot: LobePlot; state: LobeViewState } | null = null;
+  private azimuth = -30;
+  private elevation = 25;
+  private rebuilds = 0;
+
+  constructor(private readonly host: HTMLElement, uid: string) {
+    this.canvas = host.querySelector('canvas')!;
+    this.renderId = `${uid}-3d`;
+    this.installPointer();
+    this.installKeyboard();
+  }
+
+  /** Show (and register with the page renderer) or hide (and unregister). */
+  setEnabled(on: boolean): void {
+    this.host.hidden = !on;
+    if (on && !this.handle) {
+      this.handle = getPageRenderer().register(this);
+      if (this.last) this.render(this.last.plot, this.last.state);
+      this.handle.invalidate();
+    } else if (!on && this.handle) {
+      this.handle.dispose();
+      this.handle = null;
+    }
+  }
+
+  render(plot: LobePlot, state: LobeViewState): void {
+    this.last = { plot, state };
+    if (!this.handle) return; // off: build when shown
+    const p = plot.main.params;
+    const key = JSON.stringify([p.material, p.lobe, p.thetaV, p.quantity, p.channel, state.scale]);
+    if (key === this.key) return;
+    this.key = key;
+    this.mesh = buildLobeMesh(p, state.scale);
+    this.scene.setMesh(this.mesh);
+    this.rebuilds++;
+    this.describe();
+    this.handle.invalidate();
+  }
+
+  draw(renderer: WebGLRenderer, width: number, height: number): void {
+    this.scene.draw(renderer, width, height);
+  }
+
+  state(): Lobe3dState | null {
+    const m = this.mesh;
+    if (!m) return null;
+    const d = m.peak.direction;
+    return {
+      peak: {
+        direction: [d[0], d[1], d[2]],
+        value: m.peak.value,
+        polarDeg: Math.acos(Math.min(1, d[2])) * RAD_TO_DEG,
+        azimuthDeg: Math.atan2(d[1], d[0]) * RAD_TO_DEG,
+      },
+      peakIncidenceDeg: signedIncidenceAngle(d) * RAD_TO_DEG,
+      rows: m.rows,
+      cols: m.cols,
+      camera: { azimuth: this.azimuth, elevation: this.elevation },
+      label: this.canvas.getAttribute('aria-label') ?? '',
+      rebuilds: this.rebuilds,
+    };
+  }
+
+  private orbit(dAzimuth: number, dElevation: number): void {
+    const [lo, hi] = ORBIT_ELEVATION_RANGE;
+    const az = (((this.azimuth + dAzimuth + 180) % 360) + 360) % 360 - 180;
+    const el = Math.min(hi, Math.max(lo, this.elevation + dElevation));
+    if (az === this.azimuth && el === this.elevation) return;
+    this.azimuth = az;
+    this.elevation = el;
+    this.scene.setCamera(az, el);
+    this.describe();
+    this.handle?.invalidate();
+  }
+
+  private describe(): void {
+    const m = this.mesh;
+    const plot = this.last?.plot;
+    if (!m || !plot) return;
+    const r = lobeReadout(plot);
+    const quantity = r.quantity === 'fr-cos' ? 'f_r cos θl' : 'f_r';
+    const d = m.peak.direction;
+    const inPlane = signedIncidenceAngle(d);
+    const where = Number.isNaN(inPlane)
+      ? `${(Math.acos(Math.min(1, d[2])) * RAD_TO_DEG).toFixed(0)}° from the normal at azimuth ${(Math.atan2(d[1], d[0]) * RAD_TO_DEG).toFixed(0)}°`
+      : `${(inPlane * RAD_TO_DEG).toFixed(0)}° from the normal in the plane of incidence`;
+    this.canvas.setAttribute('aria-label',
+      `3D BRDF lobe: ${quantity} over the hemisphere, ${this.last!.state.scale} scale, coloured by value, ${r.main.model}; ` +
+      `roughness ${r.roughness.toFixed(2)}, metallic ${r.metallic.toFixed(2)}, view angle ${r.theta.toFixed(1)}°; ` +
+      `peak toward ${where} with ${sig(m.peak.value)} per steradian; arrows show n, v and the mirror direction; ` +
+      `camera azimuth ${this.azimuth.toFixed(0)}°, elevation ${this.elevation.toFixed(0)}°.`);
+  }
+
+  private installPointer(): void {
+    let drag: { id: number; x: number; y: number } | null = null;
+    this.canvas.addEventListener('pointerdown', (e) => {
+      if (e.button !== 0) return;
+      drag = { id: e.pointerId, x: e.clientX, y: e.clientY };
+      this.canvas.setPointerCapture?.(e.pointerId);
+      this.canvas.focus();
+      e.preventDefault();
+    });
+    this.canvas.addEventListener('pointermove', (e) => {
+      if (!drag || e.pointerId !== drag.id) return;
+      const dx = e.clientX - drag.x;
+      const dy = e.clientY - drag.y;
+      drag.x = e.clientX;
+      drag.y = e.clientY;
+      // Dragging right turns the lobe right (the camera moves left); dragging down looks from higher up.
+      this.orbit(-dx * ORBIT_DRAG_DEG_PER_PX, dy * ORBIT_DRAG_DEG_PER_PX);
+    });
+    const end = (e: PointerEvent) => { if (drag && e.pointerId === drag.id) drag = null; };
+    this.canvas.addEventListener('pointerup', end);
+    this.canvas.addEventListener('pointercancel', end);
+  }
+
+  private installKeyboard(): void {
+    this.canvas.addEventListener('keydown', (e) => {
+      const step = e.shiftKey ? 1 : ORBIT_KEY_STEP_DEG;
+      const moves: Record<string, [number, number]> = {
+        ArrowLeft: [step, 0],
+        ArrowRight: [-step, 0],
+        ArrowUp: [0, step],
+        ArrowDown: [0, -step],
+      };
+      const m = moves[e.key];
+      if (!m) return;
+      e.preventDefault();
+      this.orbit(m[0], m[1]);
     });
   }
 }

@@ -1,0 +1,122 @@
+/**
+ * The three.js scene of the 3D lobe view of <pbr-lobe>: the surface r(l) * l of src/plots/lobe3d.ts
+ * coloured by value (viridis), the surface disk, and n, v and the mirror direction as arrows,
+ * seen by an orbiting camera. Rendered through the page's one renderer (src/gl/renderer.ts): the
+ * widget owns the canvas and the RenderClient; this class owns the scene.
+ *
+ * Lobe frame (n = +z) to three.js (y up): a rotation of -90 deg about x, (x, y, z) -> (x, z, -y),
+ * so n points up and the plane of incidence is the screen-facing x-y plane at azimuth 0.
+ */
+import * as THREE from 'three';
+import type { Vec3 } from '../brdf';
+import type { LobeMesh } from '../plots/lobe3d';
+import { BACKGROUND, directionFromAngles } from './materialView';
+
+/**
+ * Viridis at t = 0, 1/8, ..., 1 (sRGB): perceptually uniform and readable in greyscale and by
+ * colour-blind readers (Smith and van der Walt 2015, "A Better Default Colormap for Matplotlib",
+ * SciPy 2015; the values are matplotlib's `viridis` table at those points).
+ */
+const VIRIDIS_STOPS = ['#440154', '#472c7a', '#3b518b', '#2c718e', '#21908d', '#27ad81', '#5cc863', '#aadc32', '#fde725'] as const;
+
+/** Piecewise-linear interpolation of the viridis stops in sRGB: t in [0, 1] -> [r, g, b] in [0, 1]. */
+export function viridis(t: number): [number, number, number] {
+  const x = Math.min(1, Math.max(0, Number.isFinite(t) ? t : 0)) * (VIRIDIS_STOPS.length - 1);
+  const i = Math.min(VIRIDIS_STOPS.length - 2, Math.floor(x));
+  const f = x - i;
+  const a = hexRgb(VIRIDIS_STOPS[i]!);
+  const b = hexRgb(VIRIDIS_STOPS[i + 1]!);
+  return [a[0] + (b[0] - a[0]) * f, a[1] + (b[1] - a[1]) * f, a[2] + (b[2] - a[2]) * f];
+}
+
+function hexRgb(hex: string): [number, number, number] {
+  const n = parseInt(hex.slice(1), 16);
+  return [((n >> 16) & 255) / 255, ((n >> 8) & 255) / 255, (n & 255) / 255];
+}
+
+export const LOBE_CAMERA_DISTANCE = 3.4;
+export const LOBE_FOV_DEG = 32;
+/** Where the camera looks: a little above the surface, the middle of a typical lobe. */
+const TARGET = new THREE.Vector3(0, 0.35, 0);
+/** Length of the n, v and mirror arrows (the lobe's largest radius is 1). */
+const ARROW_LENGTH = 1.2;
+const ARROW_COLOURS = { normal: 0xffffff, view: 0x56b4e9, mirror: 0xe69f00 } as const;
+
+function toThree(d: Vec3): THREE.Vector3 {
+  return new THREE.Vector3(d[0], d[2], -d[1]);
+}
+
+export class Lobe3dScene {
+  readonly scene = new THREE.Scene();
+  readonly camera = new THREE.PerspectiveCamera(LOBE_FOV_DEG, 1, 0.1, 50);
+  private readonly geometry = new THREE.BufferGeometry();
+  private readonly surface: THREE.Mesh;
+  private readonly arrows: Record<keyof typeof ARROW_COLOURS, THREE.ArrowHelper>;
+
+  constructor() {
+    this.scene.background = new THREE.Color(BACKGROUND);
+    const material = new THREE.MeshLambertMaterial({ vertexColors: true, side: THREE.DoubleSide });
+    this.surface = new THREE.Mesh(this.geometry, material);
+    this.surface.rotation.x = -Math.PI / 2; // lobe frame (z = n) to y up
+    this.scene.add(this.surface);
+    // Lambert shading gives the surface its shape; ambient keeps the colour map readable everywhere.
+    this.scene.add(new THREE.AmbientLight(0xffffff, 1.6));
+    const key = new THREE.DirectionalLight(0xffffff, 1.4);
+    key.position.set(2, 4, 3);
+    this.scene.add(key);
+    // The surface of the material: a faint disk with a polar grid, radius 1.
+    const grid = new THREE.PolarGridHelper(1, 8, 4, 64, 0x5a5f68, 0x3a3e45);
+    this.scene.add(grid);
+    const make = (c: number) => {
+      const a = new THREE.ArrowHelper(new THREE.Vector3(0, 1, 0), new THREE.Vector3(), ARROW_LENGTH, c, 0.12, 0.06);
+      this.scene.add(a);
+      return a;
+    };
+    this.arrows = { normal: make(ARROW_COLOURS.normal), view: make(ARROW_COLOURS.view), mirror: make(ARROW_COLOURS.mirror) };
+    this.setCamera(-30, 25);
+  }
+
+  /** Upload a new lobe surface and point the arrows. */
+  setMesh(mesh: LobeMesh): void {
+    const colours = new Float32Array(mesh.levels.length * 3);
+    const c = new THREE.Color();
+    for (let i = 0; i < mesh.levels.length; i++) {
+      const [r, g, b] = viridis(mesh.levels[i]!);
+      c.setRGB(r, g, b, THREE.SRGBColorSpace); // converted to the linear working space
+      colours[3 * i] = c.r;
+      colours[3 * i + 1] = c.g;
+      colours[3 * i + 2] = c.b;
+    }
+    this.geometry.setAttribute('position', new THREE.BufferAttribute(mesh.positions, 3));
+    this.geometry.setAttribute('color', new THREE.BufferAttribute(colours, 3));
+    this.geometry.setIndex(new THREE.BufferAttribute(mesh.indices, 1));
+    this.geometry.computeVertexNormals();
+    this.geometry.computeBoundingSphere();
+    this.arrows.normal.setDirection(toThree(mesh.normal));
+    this.arrows.view.setDirection(toThree(mesh.view));
+    this.arrows.mirror.setDirection(toThree(mesh.mirror));
+  }
+
+  /** Orbit: azimuth about the normal (0 = looking at the plane of incidence face on), elevation above the surface. */
+  setCamera(azimuthDeg: number, elevationDeg: number): void {
+    const [x, y, z] = directionFromAngles(azimuthDeg, elevationDeg);
+    this.camera.position.set(x * LOBE_CAMERA_DISTANCE, y * LOBE_CAMERA_DISTANCE + TARGET.y, z * LOBE_CAMERA_DISTANCE);
+    this.camera.up.set(0, 1, 0);
+    this.camera.lookAt(TARGET);
+    this.camera.updateMatrixWorld();
+  }
+
+  draw(renderer: THREE.WebGLRenderer, width: number, height: number): void {
+    const aspect = width / height;
+    if (this.camera.aspect !== aspect) {
+      this.camera.aspect = aspect;
+      this.camera.updateProjectionMatrix();
+    }
+    renderer.render(this.scene, this.camera);
+  }
+
+  dispose(): void {
+    this.geometry.dispose();
+    (this.surface.material as THREE.Material).dispose();
+  }
+}
