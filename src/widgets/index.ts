@@ -6,6 +6,7 @@ import './pbr-material';
 import './pbr-lobe';
 import './pbr-energy';
 import './pbr-furnace';
+import './pbr-ibl';
 
 export { PbrMaterial } from './pbr-material';
 export type { MaterialReadout, PickDetail } from './pbr-material';

@@ -1,0 +1,357 @@
+/**
+ * One <pbr-ibl>'s three renders of the same scene, at COMPARE_SIZE^2, as float images:
+ *   - split sum: our pipeline (shaders/ibl/iblShade.frag) from the shared precomputation;
+ *   - three.js: MeshStandardMaterial with the PMREMGenerator's map of the same environment and
+ *     the same material (the peer to beat);
+ *   - ground truth: progressive Monte Carlo of our BRDF against the environment itself
+ *     (shaders/ibl/groundTruth.frag), a few samples per pixel per frame until the target count.
+ * Each is read back after it changes, and the errors (RMSE and max over the surface, in linear
+ * radiance) are measured on the pixels all three cover.
+ */
+import * as THREE from 'three';
+import type { GeometryModel, Vec3 } from '../../brdf/index';
+import { energyTable, lookupEnergyLost } from '../../brdf/index';
+import { getEnergyTexture } from '../energyTexture';
+import { COMPARE_SIZE } from './constants';
+import { diffuseFresnelTexture } from './diffuseFresnel';
+import type { EnvironmentId } from './environments';
+import type { DfgLut } from './lut';
+import type { EnvironmentGpu, Need, PrefilterSettings } from './pipeline';
+import { drawPass, iblMaterial } from './programs';
+import { sceneGeometry, setSceneUniforms, threeCamera, type IblScene } from './scene';
+import { luminance } from './equirect';
+
+export type IrradianceMode = 'sh' | 'convolution';
+
+export interface IblSettings {
+  environment: EnvironmentId;
+  scene: IblScene;
+  /** linear RGB */
+  albedo: Vec3;
+  metallic: number;
+  roughness: number;
+  geometry: GeometryModel;
+  multiScatter: boolean;
+  irradiance: IrradianceMode;
+  /** Read the prefiltered map along the lobe's dominant direction (true) or the mirror direction. */
+  dominantDirection: boolean;
+  prefilter: PrefilterSettings;
+  /** Samples per texel of the cosine convolution (with FIS). */
+  irradianceSamples: number;
+  /** Ground-truth samples per pixel to converge to. */
+  groundTruthSamples: number;
+}
+
+export interface ModeError {
+  name: 'split-sum' | 'three-pmrem';
+  /** sqrt(mean over pixels and RGB channels of (x - truth)^2), linear radiance */
+  rmse: number;
+  /** max over pixels and channels of |x - truth| */
+  maxAbsError: number;
+  /** the environment-dependent precomputation behind this image, ms (SwiftShader, read-back synchronised) */
+  precomputeMs: number;
+}
+
+export interface ComparisonState {
+  phase: 'precomputing' | 'converging' | 'converged';
+  groundTruthSamples: number;
+  groundTruthTarget: number;
+  /** RMS over the pixels of the ground truth's standard error (luminance): its own noise */
+  groundTruthNoise: number;
+  /** mean luminance of the ground truth over the compared pixels */
+  groundTruthMean: number;
+  pixels: number;
+  modes: ModeError[];
+  /**
+   * Top of the heat-map ramp: the 99.5th percentile over the pixels of max_rgb |x - truth|, the
+   * larger of the two modes, so both heat maps share one scale (and one hot pixel cannot wash
+   * the rest out).
+   */
+  heatMax: number;
+  /** ms of the precomputation parts of the split sum */
+  timings: { environment: number; prefilter: number; irradiance: number; sh: number; pmrem: number };
+}
+
+/** Time the ground truth may take per frame (SwiftShader: a pass of a few samples per pixel). */
+const GROUND_TRUTH_FRAME_MS = 80;
+const MAX_SAMPLES_PER_PASS = 256;
+/** Fixed seed of the ground truth's per-pixel rotations: the same picture every run. */
+export const GROUND_TRUTH_SEED = 0x2545f491;
+
+function floatTarget(depth: boolean): THREE.WebGLRenderTarget {
+  return new THREE.WebGLRenderTarget(COMPARE_SIZE, COMPARE_SIZE, {
+    type: THREE.FloatType, format: THREE.RGBAFormat, depthBuffer: depth,
+    minFilter: THREE.LinearFilter, magFilter: THREE.LinearFilter, generateMipmaps: false,
+  });
+}
+
+export function needFor(s: IblSettings): Need {
+  return {
+    prefilter: s.prefilter,
+    // The convolution is always made: the irradiance view compares it with SH.
+    irradiance: { samples: s.irradianceSamples, fis: true },
+    pmrem: true,
+  };
+}
+
+function materialKey(s: IblSettings): string {
+  return JSON.stringify([s.environment, s.scene, s.albedo, s.metallic, s.roughness, s.geometry, s.multiScatter]);
+}
+
+export class IblComparison {
+  readonly splitSumTarget = floatTarget(false);
+  readonly threeTarget = floatTarget(true);
+  private readonly gtTargets = [floatTarget(false), floatTarget(false)];
+  private gtIndex = 0;
+  private gtCount = 0;
+  private gtPerPass = 4;
+  private keys = { splitSum: '', three: '', gt: '' };
+  readonly images = {
+    splitSum: new Float32Array(COMPARE_SIZE * COMPARE_SIZE * 4),
+    three: new Float32Array(COMPARE_SIZE * COMPARE_SIZE * 4),
+    groundTruth: new Float32Array(COMPARE_SIZE * COMPARE_SIZE * 4),
+  };
+  private threeScene: { scene: THREE.Scene; mesh: THREE.Mesh; material: THREE.MeshStandardMaterial; camera: THREE.PerspectiveCamera; sceneName: IblScene } | null = null;
+  state: ComparisonState = emptyState();
+
+  /** The accumulation target holding the current ground-truth sums (divide by groundTruthSamples). */
+  get groundTruthTarget(): THREE.WebGLRenderTarget {
+    return this.gtTargets[this.gtIndex]!;
+  }
+
+  /**
+   * Bring the images up to date with `s`, doing roughly `budgetMs` of work: the shared
+   * precomputation first, then the split-sum image, three.js's PMREM and image, and ground-truth
+   * passes. Returns true while more work remains: the caller asks for another frame.
+   */
+  update(renderer: THREE.WebGLRenderer, env: EnvironmentGpu, lut: DfgLut, s: IblSettings, budgetMs: number): boolean {
+    const start = performance.now();
+    const need = needFor(s);
+    if (!env.advance(renderer, { ...need, pmrem: false }, budgetMs)) {
+      this.state = { ...this.state, phase: 'precomputing' };
+      return true;
+    }
+    let changed = false;
+    const ssKey = JSON.stringify([materialKey(s), s.irradiance, s.dominantDirection, s.prefilter, s.irradianceSamples]);
+    if (ssKey !== this.keys.splitSum) {
+      this.renderSplitSum(renderer, env, lut, s);
+      this.keys.splitSum = ssKey;
+      changed = true;
+    }
+    const gtKey = materialKey(s);
+    if (gtKey !== this.keys.gt || this.gtCount > s.groundTruthSamples) {
+      this.resetGroundTruth(renderer);
+      this.keys.gt = gtKey;
+      changed = true;
+    }
+    const threeKey = materialKey(s);
+    if (!env.pmremTexture()) {
+      // One frame for the split sum first, then three.js's PMREM (a single blocking call).
+      if (!changed) env.advance(renderer, need, 0);
+    } else if (threeKey !== this.keys.three) {
+      this.renderThree(renderer, env, s);
+      this.keys.three = threeKey;
+      changed = true;
+    }
+    if (this.gtCount < s.groundTruthSamples && (performance.now() - start < budgetMs || !changed)) {
+      this.groundTruthPass(renderer, env, s, Math.min(this.gtPerPass, s.groundTruthSamples - this.gtCount));
+      changed = true;
+    }
+    if (changed) this.measure(env, s);
+    return this.gtCount < s.groundTruthSamples || this.keys.three !== threeKey;
+  }
+
+  /** Whether three.js's image is current (its PMREM is built last). */
+  get threeReady(): boolean {
+    return this.keys.three !== '';
+  }
+
+  private renderSplitSum(renderer: THREE.WebGLRenderer, env: EnvironmentGpu, lut: DfgLut, s: IblSettings): void {
+    const m = iblMaterial('iblShade', s.geometry);
+    const u = m.uniforms;
+    setSceneUniforms(u, s.scene, COMPARE_SIZE, COMPARE_SIZE);
+    setMaterialUniforms(u, s);
+    u.uPrefiltered!.value = env.prefilteredChain(s.prefilter)!.value;
+    u.uIrradianceCube!.value = env.irradianceCube(needFor(s).irradiance!)!.value;
+    u.uIrradianceFromSH!.value = s.irradiance === 'sh';
+    u.uDominantDirection!.value = s.dominantDirection;
+    const sh = u.uSH!.value as THREE.Vector3[];
+    env.sh.forEach((c, k) => sh[k]!.set(c[0], c[1], c[2]));
+    u.uDfgLut!.value = lut.texture;
+    u.uDfgLutSize!.value = lut.size;
+    u.uDiffuseFresnel!.value = diffuseFresnelTexture();
+    drawPass(renderer, m, { target: this.splitSumTarget });
+    renderer.readRenderTargetPixels(this.splitSumTarget, 0, 0, COMPARE_SIZE, COMPARE_SIZE, this.images.splitSum);
+  }
+
+  private renderThree(renderer: THREE.WebGLRenderer, env: EnvironmentGpu, s: IblSettings): void {
+    if (!this.threeScene || this.threeScene.sceneName !== s.scene) {
+      this.threeScene?.material.dispose();
+      const material = new THREE.MeshStandardMaterial();
+      const mesh = new THREE.Mesh(sceneGeometry(s.scene), material);
+      mesh.frustumCulled = false;
+      const scene = new THREE.Scene();
+      scene.add(mesh);
+      this.threeScene = { scene, mesh, material, camera: threeCamera(s.scene), sceneName: s.scene };
+    }
+    const { scene, material, camera } = this.threeScene;
+    material.color.setRGB(s.albedo[0], s.albedo[1], s.albedo[2], THREE.LinearSRGBColorSpace);
+    material.metalness = s.metallic;
+    material.roughness = s.roughness;
+    const envMap = env.pmremTexture()!.value;
+    if (material.envMap !== envMap) {
+      material.envMap = envMap;
+      material.needsUpdate = true;
+    }
+    const clear = renderer.getClearColor(new THREE.Color());
+    const clearAlpha = renderer.getClearAlpha();
+    const previous = renderer.getRenderTarget();
+    renderer.setClearColor(0x000000, 0);
+    renderer.setRenderTarget(this.threeTarget);
+    renderer.clear();
+    renderer.render(scene, camera);
+    renderer.setRenderTarget(previous);
+    renderer.setClearColor(clear, clearAlpha);
+    renderer.readRenderTargetPixels(this.threeTarget, 0, 0, COMPARE_SIZE, COMPARE_SIZE, this.images.three);
+  }
+
+  private resetGroundTruth(renderer: THREE.WebGLRenderer): void {
+    const clear = renderer.getClearColor(new THREE.Color());
+    const clearAlpha = renderer.getClearAlpha();
+    const previous = renderer.getRenderTarget();
+    renderer.setClearColor(0x000000, 0);
+    for (const t of this.gtTargets) {
+      renderer.setRenderTarget(t);
+      renderer.clear(true, false, false);
+    }
+    renderer.setRenderTarget(previous);
+    renderer.setClearColor(clear, clearAlpha);
+    this.gtCount = 0;
+    this.images.groundTruth.fill(0);
+  }
+
+  private groundTruthPass(renderer: THREE.WebGLRenderer, env: EnvironmentGpu, s: IblSettings, count: number): void {
+    const m = iblMaterial('groundTruth', s.geometry);
+    const u = m.uniforms;
+    setSceneUniforms(u, s.scene, COMPARE_SIZE, COMPARE_SIZE);
+    setMaterialUniforms(u, s);
+    u.uEquirect!.value = env.equirect;
+    u.uMarginalCdf!.value = env.marginal;
+    u.uConditionalCdf!.value = env.conditional;
+    u.uEnvNorm!.value = env.tables.norm;
+    u.uSeed!.value = GROUND_TRUTH_SEED;
+    const from = this.gtTargets[this.gtIndex]!;
+    const to = this.gtTargets[1 - this.gtIndex]!;
+    u.uPrevious!.value = from.texture;
+    u.uSampleStart!.value = this.gtCount;
+    u.uSampleCount!.value = count;
+    const t0 = performance.now();
+    drawPass(renderer, m, { target: to });
+    renderer.readRenderTargetPixels(to, 0, 0, COMPARE_SIZE, COMPARE_SIZE, this.images.groundTruth);
+    const ms = performance.now() - t0;
+    this.gtIndex = 1 - this.gtIndex;
+    this.gtCount += count;
+    // Aim the next pass at the frame budget (the first pass also pays SwiftShader's compile).
+    const perSample = ms / count;
+    this.gtPerPass = Math.max(1, Math.min(MAX_SAMPLES_PER_PASS, Math.floor(GROUND_TRUTH_FRAME_MS / Math.max(perSample, 1e-3))));
+  }
+
+  /**
+   * Pixels compared: the analytic surface is hit (split-sum alpha) and three.js's mesh covers it
+   * (once its image exists), so both modes are measured on the same pixels.
+   */
+  mask(k: number): boolean {
+    return this.images.splitSum[4 * k + 3]! >= 0.5 && (!this.threeReady || this.images.three[4 * k + 3]! >= 0.5);
+  }
+
+  /** Ground truth at pixel k (linear RGB). */
+  groundTruthAt(k: number): Vec3 {
+    const n = Math.max(1, this.gtCount);
+    const g = this.images.groundTruth;
+    return [g[4 * k]! / n, g[4 * k + 1]! / n, g[4 * k + 2]! / n];
+  }
+
+  private measure(env: EnvironmentGpu, s: IblSettings): void {
+    const n = this.gtCount;
+    const g = this.images.groundTruth;
+    let pixels = 0;
+    let meanSum = 0;
+    let noiseSq = 0;
+    const acc = { ss: { sq: 0, max: 0 }, three: { sq: 0, max: 0 } };
+    const perPixel = { ss: [] as number[], three: [] as number[] };
+    for (let k = 0; k < COMPARE_SIZE * COMPARE_SIZE; k++) {
+      if (!this.mask(k) || n === 0) continue;
+      pixels++;
+      const truth = this.groundTruthAt(k);
+      meanSum += luminance(truth[0], truth[1], truth[2]);
+      if (n > 1) {
+        const meanY = luminance(truth[0], truth[1], truth[2]);
+        const variance = Math.max(0, g[4 * k + 3]! / n - meanY * meanY) * (n / (n - 1));
+        noiseSq += variance / n;
+      }
+      let pixelS = 0;
+      let pixelT = 0;
+      for (let c = 0; c < 3; c++) {
+        const dS = this.images.splitSum[4 * k + c]! - truth[c]!;
+        const dT = this.images.three[4 * k + c]! - truth[c]!;
+        acc.ss.sq += dS * dS;
+        acc.three.sq += dT * dT;
+        pixelS = Math.max(pixelS, Math.abs(dS));
+        pixelT = Math.max(pixelT, Math.abs(dT));
+      }
+      acc.ss.max = Math.max(acc.ss.max, pixelS);
+      acc.three.max = Math.max(acc.three.max, pixelT);
+      perPixel.ss.push(pixelS);
+      perPixel.three.push(pixelT);
+    }
+    const rmse = (sq: number) => (pixels ? Math.sqrt(sq / (3 * pixels)) : Number.NaN);
+    const threeOk = this.threeReady;
+    const irradianceMs = s.irradiance === 'sh' ? env.shMs : env.irradianceCube(needFor(s).irradiance!)?.ms ?? Number.NaN;
+    const prefilterMs = env.prefilteredChain(s.prefilter)?.ms ?? Number.NaN;
+    const pmremMs = env.pmremTexture()?.ms ?? Number.NaN;
+    this.state = {
+      phase: n >= s.groundTruthSamples && threeOk ? 'converged' : 'converging',
+      groundTruthSamples: n,
+      groundTruthTarget: s.groundTruthSamples,
+      groundTruthNoise: pixels ? Math.sqrt(noiseSq / pixels) : Number.NaN,
+      groundTruthMean: pixels ? meanSum / pixels : Number.NaN,
+      pixels,
+      heatMax: Math.max(percentile(perPixel.ss, 0.995), threeOk ? percentile(perPixel.three, 0.995) : 0),
+      modes: [
+        { name: 'split-sum', rmse: rmse(acc.ss.sq), maxAbsError: pixels ? acc.ss.max : Number.NaN, precomputeMs: env.environmentMs + prefilterMs + irradianceMs },
+        { name: 'three-pmrem', rmse: threeOk ? rmse(acc.three.sq) : Number.NaN, maxAbsError: threeOk && pixels ? acc.three.max : Number.NaN, precomputeMs: pmremMs },
+      ],
+      timings: { environment: env.environmentMs, prefilter: prefilterMs, irradiance: env.irradianceCube(needFor(s).irradiance!)?.ms ?? Number.NaN, sh: env.shMs, pmrem: pmremMs },
+    };
+  }
+
+  dispose(): void {
+    this.splitSumTarget.dispose();
+    this.threeTarget.dispose();
+    for (const t of this.gtTargets) t.dispose();
+    this.threeScene?.material.dispose();
+  }
+}
+
+function percentile(values: number[], q: number): number {
+  if (!values.length) return 0;
+  const sorted = Float64Array.from(values).sort();
+  return sorted[Math.min(sorted.length - 1, Math.floor(q * sorted.length))]!;
+}
+
+function emptyState(): ComparisonState {
+  return {
+    phase: 'precomputing', groundTruthSamples: 0, groundTruthTarget: 0, groundTruthNoise: Number.NaN, groundTruthMean: Number.NaN,
+    pixels: 0, modes: [], heatMax: 0, timings: { environment: NaN, prefilter: NaN, irradiance: NaN, sh: NaN, pmrem: NaN },
+  };
+}
+
+function setMaterialUniforms(u: Record<string, THREE.IUniform>, s: IblSettings): void {
+  (u.uAlbedo!.value as THREE.Vector3).set(s.albedo[0], s.albedo[1], s.albedo[2]);
+  u.uMetallic!.value = s.metallic;
+  u.uRoughness!.value = s.roughness;
+  u.uMultiScatter!.value = s.multiScatter;
+  u.uIblEnergyTable!.value = getEnergyTexture(s.geometry);
+  // 1 - E_avg from the same table the texture holds (src/brdf energy.ts): a per-draw constant.
+  u.uEnergyLossAvg!.value = lookupEnergyLost(energyTable(s.geometry), Math.min(1, Math.max(0, s.roughness)));
+}

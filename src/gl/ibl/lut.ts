@@ -1,0 +1,100 @@
+/**
+ * The DFG LUT (scale, bias) of the split sum. The widget uses the page's one LUT per geometry
+ * model, src/gl/dfgLut.ts's getDfgLut (shared with every other widget); the texture holds node
+ * values at n.v = i / (N - 1), roughness = j / (N - 1), sampled with dfgLookup (splitSum.glsl).
+ *
+ * `buildDfgLut` renders the same shader, shaders/ibl/dfgLut.frag, at any size, sample count and
+ * strategy, timed: the benchmark's entry.
+ */
+import * as THREE from 'three';
+import type { GeometryModel } from '../../brdf/index';
+import { buildShader } from '../shaderLoader';
+import { makeVariant, variantDefines } from '../variants';
+import { drawPass } from './programs';
+import { syncRead } from './timing';
+import { DFG_LUT_DEFAULT_SIZE, getDfgLut } from '../dfgLut';
+
+
+export type LutStrategy = 'ndf' | 'vndf';
+
+export interface DfgLutOptions {
+  geometry: GeometryModel;
+  size: number;
+  samples: number;
+  strategy: LutStrategy;
+}
+
+export interface DfgLut {
+  texture: THREE.Texture;
+  size: number;
+  /** Milliseconds to generate it (synchronised by a read-back); NaN when the peer module made it. */
+  ms: number;
+  /** Who made it: 'src/gl/dfgLut.ts' or 'src/gl/ibl/lut.ts'. */
+  source: string;
+  /** The generating options, where known. */
+  options: DfgLutOptions | null;
+}
+
+const materials = new Map<string, THREE.RawShaderMaterial>();
+
+function lutMaterial(o: DfgLutOptions): THREE.RawShaderMaterial {
+  const key = `${o.geometry}/${o.size}/${o.samples}/${o.strategy}`;
+  let m = materials.get(key);
+  if (!m) {
+    const { BRDF_GEOMETRY } = variantDefines(makeVariant({ geometry: o.geometry }));
+    const defines = {
+      BRDF_GEOMETRY: BRDF_GEOMETRY!,
+      DFG_LUT_SIZE: String(o.size),
+      SPLIT_SUM_SAMPLES: String(o.samples),
+      SPLIT_SUM_STRATEGY: o.strategy === 'ndf' ? 'STRATEGY_NDF' : 'STRATEGY_VNDF',
+    };
+    m = new THREE.RawShaderMaterial({
+      name: `pbr-ibl dfgLut ${key}`,
+      glslVersion: THREE.GLSL3,
+      vertexShader: buildShader('fullscreen.vert', { stage: 'vertex' }).body,
+      fragmentShader: buildShader('ibl/dfgLut.frag', { stage: 'fragment', defines }).body,
+      depthTest: false,
+      depthWrite: false,
+    });
+    materials.set(key, m);
+  }
+  return m;
+}
+
+/** Render a DFG LUT with shaders/ibl/dfgLut.frag into a new float target (the caller owns it). */
+export function buildDfgLut(renderer: THREE.WebGLRenderer, o: DfgLutOptions): { target: THREE.WebGLRenderTarget; ms: number } {
+  const target = new THREE.WebGLRenderTarget(o.size, o.size, {
+    type: THREE.FloatType, format: THREE.RGBAFormat, depthBuffer: false,
+    minFilter: THREE.LinearFilter, magFilter: THREE.LinearFilter, generateMipmaps: false,
+  });
+  target.texture.name = `dfg-lut/${o.geometry}/${o.size}`;
+  const t0 = performance.now();
+  drawPass(renderer, lutMaterial(o), { target });
+  syncRead(renderer, target);
+  return { target, ms: performance.now() - t0 };
+}
+
+const luts = new Map<GeometryModel, DfgLut>();
+
+/**
+ * The page's LUT for a geometry model: src/gl/dfgLut.ts's, at its default size, so every widget
+ * on the page (<pbr-furnace> included) shares one. Generated on first use; its time is measured
+ * here only when this call is the one that generates it (NaN otherwise).
+ */
+export function getLut(renderer: THREE.WebGLRenderer, geometry: GeometryModel): DfgLut {
+  let lut = luts.get(geometry);
+  if (!lut) {
+    const t0 = performance.now();
+    const texture = getDfgLut(renderer, geometry);
+    const target = (texture as THREE.Texture & { renderTarget?: THREE.WebGLRenderTarget }).renderTarget;
+    if (target) syncRead(renderer, target);
+    lut = { texture, size: DFG_LUT_DEFAULT_SIZE, ms: target ? performance.now() - t0 : Number.NaN, source: 'src/gl/dfgLut.ts', options: null };
+    luts.set(geometry, lut);
+  }
+  return lut;
+}
+
+/** Forget every LUT (their GPU contents are gone after a context loss). */
+export function resetLuts(): void {
+  luts.clear();
+}
