@@ -55,7 +55,8 @@ void main() {
       if (traceScene(gl_FragCoord.xy + offset).hit) coverage += 0.25;
     }
     float known = texture(uMask, uv).a;
-    if (coverage > 0.0 && known > 0.01) {
+    // Below 1/64 of mask coverage a pixel counts as unseen: dividing by less only amplifies noise.
+    if (coverage > 0.0 && known > 1.0 / 64.0) {
       vec3 a = texture(uImageA, uv).rgb * uScaleA / known;
       vec3 b = texture(uImageB, uv).rgb * uScaleB / known;
       vec3 shown;
