@@ -52,6 +52,9 @@ BrdfTerms shade(Material m, vec3 n, vec3 v, vec3 l) {
 
 void main() {
   Material m = Material(uAlbedo, uMetallic, uRoughness);
+#if MISTAKE_BAKED_LIGHTING
+  m.albedo *= bakedLighting(vUv, BUMP_CELLS);
+#endif
   vec3 geometric = normalize(vWorldNormal);
   vec3 n = shadingNormal(geometric, vWorldPosition, vUv, BUMP_CELLS);
   vec3 v = normalize(cameraPosition - vWorldPosition);

@@ -46,3 +46,18 @@ vec3 shadingNormal(vec3 N, vec3 p, vec2 uv, vec2 cells) {
   return N;
 #endif
 }
+
+// #region bakedLighting
+// The "lighting baked into the albedo" mistake of lesson 11: the albedo is taken from a photo of
+// the bumpy material lit from the upper left, so the bumps' shading is painted into the colour.
+// Flat parts keep the true albedo (the photo's light is scaled so that n = +z reads 1), lit bump
+// sides are brighter, shadowed sides fall to the photo's ambient; none of it follows the
+// renderer's lights, and the surface itself stays flat.
+const vec3 BAKED_LIGHT_DIRECTION = vec3(-0.48, 0.6, 0.64); // unit, tangent space
+const float BAKED_AMBIENT = 0.3;
+
+float bakedLighting(vec2 uv, vec2 cells) {
+  float lit = max(dot(bumpNormal(uv, cells), BAKED_LIGHT_DIRECTION), 0.0) / BAKED_LIGHT_DIRECTION.z;
+  return BAKED_AMBIENT + (1.0 - BAKED_AMBIENT) * lit;
+}
+// #endregion bakedLighting

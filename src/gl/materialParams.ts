@@ -26,6 +26,7 @@ export function variantFromParams(p: MaterialParams, override: DebugView | null 
       linearRoughness: p.mistakeLinearRoughness,
       noFresnel: p.mistakeNoFresnel,
       zeroF0: p.mistakeZeroF0,
+      bakedLighting: p.mistakeBakedLighting,
       normalMap: p.normalMap,
     },
     surface: p.surface,

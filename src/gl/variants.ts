@@ -31,7 +31,7 @@ export interface MaterialVariant {
   shading: Shading;
   precision: VariantPrecision;
   /** Lesson 9/10 mistakes, each off in the reference. */
-  mistakes: { linearRoughness: boolean; noFresnel: boolean; zeroF0: boolean; normalMap: NormalMapMode };
+  mistakes: { linearRoughness: boolean; noFresnel: boolean; zeroF0: boolean; bakedLighting: boolean; normalMap: NormalMapMode };
   surface: Surface;
 }
 
@@ -52,7 +52,7 @@ export const DEFAULT_VARIANT: MaterialVariant = deepFreeze({
   debugView: 'none',
   shading: 'cook-torrance',
   precision: 'highp',
-  mistakes: { linearRoughness: false, noFresnel: false, zeroF0: false, normalMap: 'none' },
+  mistakes: { linearRoughness: false, noFresnel: false, zeroF0: false, bakedLighting: false, normalMap: 'none' },
   surface: 'sphere',
 });
 
@@ -108,6 +108,7 @@ export function validateVariant(v: MaterialVariant): MaterialVariant {
   checkBool('mistakes.linearRoughness', v.mistakes.linearRoughness);
   checkBool('mistakes.noFresnel', v.mistakes.noFresnel);
   checkBool('mistakes.zeroF0', v.mistakes.zeroF0);
+  checkBool('mistakes.bakedLighting', v.mistakes.bakedLighting);
   checkEnum('mistakes.normalMap', v.mistakes.normalMap, NORMAL_MAP_MODES);
   checkEnum('surface', v.surface, SURFACES);
   return v;
@@ -134,6 +135,7 @@ export function variantDefines(v: MaterialVariant): Record<string, string> {
     MISTAKE_LINEAR_ROUGHNESS: flag(v.mistakes.linearRoughness),
     MISTAKE_NO_FRESNEL: flag(v.mistakes.noFresnel),
     MISTAKE_ZERO_F0: flag(v.mistakes.zeroF0),
+    MISTAKE_BAKED_LIGHTING: flag(v.mistakes.bakedLighting),
     NORMAL_MAP: enumSymbol('NORMAL_MAP', v.mistakes.normalMap),
     SURFACE: enumSymbol('SURFACE', v.surface),
   };

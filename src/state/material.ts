@@ -97,6 +97,8 @@ export const MATERIAL_SCHEMA = {
     label: 'Mistake: no Fresnel (F = F0)', unit: '', default: false }),
   mistakeZeroF0: bool({ name: 'mistakeZeroF0', attribute: 'mistake-zero-f0',
     label: 'Mistake: F0 = 0 for dielectrics', unit: '', default: false }),
+  mistakeBakedLighting: bool({ name: 'mistakeBakedLighting', attribute: 'mistake-baked-lighting',
+    label: 'Mistake: lighting baked into the albedo', unit: '', default: false }),
   normalMap: choice({ name: 'normalMap', attribute: 'normal-map', label: 'Normal map', unit: '', default: 'none',
     options: [
       { value: 'none', label: 'None' },
@@ -120,7 +122,7 @@ export const CONTROL_GROUPS: Readonly<Record<string, readonly MaterialParamName[
   models: ['shading', 'geometry', 'fresnel', 'diffuse', 'multiScatter'],
   camera: ['cameraAzimuth', 'cameraElevation', 'surface', 'lights'],
   advanced: ['precision'],
-  mistakes: ['mistakeLinearRoughness', 'mistakeNoFresnel', 'mistakeZeroF0', 'normalMap'],
+  mistakes: ['mistakeLinearRoughness', 'mistakeNoFresnel', 'mistakeZeroF0', 'mistakeBakedLighting', 'normalMap'],
 };
 
 export const GROUP_LABELS: Readonly<Record<string, string>> = {

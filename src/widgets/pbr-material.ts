@@ -594,7 +594,7 @@ for (const name of Object.keys(MATERIAL_SCHEMA) as MaterialParamName[]) {
 const HINTS: Readonly<Record<string, string>> = {
   'debug-view': 'view="D|G|F|diffuse|specular"',
   'light-theta': 'light-azimuth (0 = beside the camera, 180 = behind the object) and light-elevation',
-  mistake: 'mistake-linear-roughness, mistake-no-fresnel, mistake-zero-f0 (each on/off) or normal-map="tangent|wrong-space"',
+  mistake: 'mistake-linear-roughness, mistake-no-fresnel, mistake-zero-f0, mistake-baked-lighting (each on/off) or normal-map="tangent|wrong-space"',
 };
 
 /** Known attributes sharing a word with `attr` ("debug-view" -> "view"). */

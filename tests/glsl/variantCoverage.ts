@@ -34,6 +34,7 @@ export const DIMENSIONS: readonly Dimension[] = [
   { name: 'mistakes.linearRoughness', values: bool, set: (v, x) => (v.mistakes.linearRoughness = x as boolean) },
   { name: 'mistakes.noFresnel', values: bool, set: (v, x) => (v.mistakes.noFresnel = x as boolean) },
   { name: 'mistakes.zeroF0', values: bool, set: (v, x) => (v.mistakes.zeroF0 = x as boolean) },
+  { name: 'mistakes.bakedLighting', values: bool, set: (v, x) => (v.mistakes.bakedLighting = x as boolean) },
   { name: 'mistakes.normalMap', values: NORMAL_MAP_MODES, set: (v, x) => (v.mistakes.normalMap = x as MaterialVariant['mistakes']['normalMap']) },
   { name: 'surface', values: SURFACES, set: (v, x) => (v.surface = x as MaterialVariant['surface']) },
 ];

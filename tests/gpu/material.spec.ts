@@ -41,6 +41,7 @@ const CASES: Case[] = [
   ['mistake-linear-roughness', { mistakes: { linearRoughness: true } }],
   ['mistake-no-fresnel', { mistakes: { noFresnel: true } }],
   ['mistake-zero-f0', { mistakes: { zeroF0: true } }],
+  ['mistake-baked-lighting', { mistakes: { bakedLighting: true } }],
   ['normal-map-tangent', { mistakes: { normalMap: 'tangent' } }],
   ['normal-map-wrong-space', { mistakes: { normalMap: 'wrong-space' } }],
   ['plane', { surface: 'plane' }],

@@ -23,7 +23,7 @@ describe('DEFAULT_VARIANT', () => {
     expect(DEFAULT_VARIANT.debugView).toBe('none');
     expect(DEFAULT_VARIANT.shading).toBe('cook-torrance');
     expect(DEFAULT_VARIANT.precision).toBe('highp');
-    expect(DEFAULT_VARIANT.mistakes).toEqual({ linearRoughness: false, noFresnel: false, zeroF0: false, normalMap: 'none' });
+    expect(DEFAULT_VARIANT.mistakes).toEqual({ linearRoughness: false, noFresnel: false, zeroF0: false, bakedLighting: false, normalMap: 'none' });
   });
 
   it('is frozen, nested objects included (a widget must copy it, not edit it)', () => {
