@@ -1,5 +1,5 @@
 /**
- * Lesson Markdown -> HTML, at build time (and per request in dev), as notes/CONTRACTS.md specifies:
+ * Lesson Markdown -> HTML, at build time (and per request in dev):
  * markdown-it with raw HTML (widget tags), KaTeX via @vscode/markdown-it-katex with `trust`
  * limited to \htmlData{term=...}, `::: try` and `::: answer Question` containers, and
  * `<<< path[#region]` code imports from real files. Every error is thrown with the lesson file

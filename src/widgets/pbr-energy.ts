@@ -6,7 +6,7 @@
  * focusing a plot reads every curve out at the nearest plotted point. The headline numbers
  * (1 - ln 2 facing the viewer, about 41% on average at roughness 1) are computed, not typed.
  *
- * Attributes (CONTRACTS.md): roughness, geometry (the highlighted model), multi-scatter
+ * Attributes: roughness, geometry (the highlighted model), multi-scatter
  * (highlight the compensated curve), view (both|albedo|average). `readout` holds the numbers;
  * `ready` resolves once every curve is computed (E_avg takes ~1e5 BRDF integrals, done in slices).
  */

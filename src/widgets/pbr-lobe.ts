@@ -8,7 +8,7 @@
  * view is one object behind the `LobeView` interface, so a 3D view of the same `LobePlot`
  * (src/plots/lobe.ts `sampleHemisphere`) can be added beside it.
  *
- * Attributes (CONTRACTS.md): roughness, metallic, albedo (#rrggbb sRGB), theta (view angle, deg),
+ * Attributes: roughness, metallic, albedo (#rrggbb sRGB), theta (view angle, deg),
  * phi (slice, deg), shading, geometry, fresnel, diffuse, multi-scatter, quantity (fr-cos|fr),
  * scale (linear|log), channel, compare ("geometry:..." "fresnel:exact" "shading:blinn-phong"),
  * follow-pick (boolean, or the id of the <pbr-material> to follow), compact,
