@@ -8,6 +8,8 @@
 //   below the horizon); diffuse, specular: that lobe's lit contribution summed over the lights.
 // SHADING_BLINN_PHONG shades with evaluateBlinnPhong (the legacy model: k_s (n.h)^s over a
 // Lambert diffuse, no Fresnel, no masking; twin of src/brdf/BlinnPhong.ts).
+// Roughness is a uniform here: 1 - E_avg comes in as uEnergyLossAvg (evaluateBrdf.glsl).
+#define BRDF_ENERGY_LOSS_UNIFORM
 #include "brdf/BlinnPhong.glsl"
 #include "color/toneMapping.glsl"
 #include "material/normalMap.glsl"

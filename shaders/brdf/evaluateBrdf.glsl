@@ -85,8 +85,19 @@ vec3 fresnel(float VdotH, vec3 F0) {
 
 // #region multiScatterLobe
 #if BRDF_MULTI_SCATTER
+// 1 - E_avg depends on the roughness alone. An entry whose roughness is one uniform per draw
+// (material.frag) defines BRDF_ENERGY_LOSS_UNIFORM and gets it as uEnergyLossAvg, set once per
+// draw from the TS reference (programs.ts), instead of every pixel and light running the
+// 47-segment integral; entries with a roughness per pixel (the probe) integrate here.
+#ifdef BRDF_ENERGY_LOSS_UNIFORM
+uniform float uEnergyLossAvg;
+float energyLossAvg(float roughness) { return uEnergyLossAvg; }
+#else
+float energyLossAvg(float roughness) { return lookupEnergyLost(uEnergyTable, roughness); }
+#endif
+
 vec3 multiScatterLobe(vec3 F0, float NdotV, float NdotL, float roughness) {
-  float lost = lookupEnergyLost(uEnergyTable, roughness); // 1 - E_avg
+  float lost = energyLossAvg(roughness); // 1 - E_avg
   float lossV = lookupEnergyAndLoss(uEnergyTable, NdotV, roughness).y;
   float lossL = lookupEnergyAndLoss(uEnergyTable, NdotL, roughness).y;
   return f_ms_KullaConty_loss(lossV, lossL, lost) * F_ms_KullaConty(F0, 1.0 - lost);

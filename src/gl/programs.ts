@@ -28,7 +28,8 @@
  * and installShaderErrorReporting rewrites three.js's error log to shaders/<file>:<line>.
  */
 import * as THREE from 'three';
-import type { Vec3 } from '../brdf/index';
+import type { GeometryModel, Vec3 } from '../brdf/index';
+import { energyTable, lookupEnergyLost } from '../brdf/index';
 import type { BuiltShader } from './shaderLoader';
 import { buildShader, shaderCompileError, translateShaderLog, SHADER_HEADER_MARKER } from './shaderLoader';
 import type { MaterialVariant } from './variants';
@@ -115,7 +116,10 @@ export function getMaterialProgram(variant: MaterialVariant): THREE.ShaderMateri
     uExposure: { value: 0 },
     uToneMapping: { value: 0 },
   };
-  if (variant.multiScatter) uniforms.uEnergyTable = { value: getEnergyTexture(variant.geometry) };
+  if (variant.multiScatter) {
+    uniforms.uEnergyTable = { value: getEnergyTexture(variant.geometry) };
+    uniforms.uEnergyLossAvg = { value: 0 };
+  }
   const material = new THREE.RawShaderMaterial({
     name: `pbr-material ${key}`,
     glslVersion: THREE.GLSL3,
@@ -123,6 +127,7 @@ export function getMaterialProgram(variant: MaterialVariant): THREE.ShaderMateri
     fragmentShader: fragment.body,
     uniforms,
   });
+  material.userData.geometry = variant.geometry;
   cache.set(key, material);
   setMaterialUniforms(material, DEFAULT_MATERIAL_UNIFORMS);
   return material;
@@ -158,6 +163,8 @@ export function setMaterialUniforms(material: THREE.ShaderMaterial, values: Mate
   (u.uAlbedo.value as THREE.Vector3).set(albedo[0], albedo[1], albedo[2]);
   u.uMetallic!.value = finite('metallic', values.metallic);
   u.uRoughness!.value = finite('roughness', values.roughness);
+  // 1 - E_avg, once per draw (the shader's BRDF_ENERGY_LOSS_UNIFORM), from the same table it reads.
+  if (u.uEnergyLossAvg) u.uEnergyLossAvg.value = lookupEnergyLost(energyTable(material.userData.geometry as GeometryModel), Math.min(1, Math.max(0, values.roughness)));
   u.uExposure!.value = finite('exposure', values.exposure);
   u.uToneMapping!.value = curve;
   u.uLightCount!.value = values.lights.length;
