@@ -3,7 +3,7 @@
  * goes to either side, so the TS reference and the shader evaluate exactly the same input and a
  * difference is the shader's arithmetic, not the upload.
  */
-import type { Material, Vec3 } from '../../src/brdf/index';
+import type { Material, ResolvedModel, Vec3 } from '../../src/brdf/index';
 // Not from src/brdf/index: Node-side spec code imports only modules without data files.
 import { mulberry32 } from '../../src/brdf/integrate/hammersley';
 import type { ProbeInput } from './probe';
@@ -129,3 +129,6 @@ export function generateInputs(seed: number, count: number): LabelledInput[] {
   }
   return out;
 }
+
+/** A model's short name in test titles and reports: geometry/fresnel/diffuse[/ms]. */
+export const modelLabel = (m: ResolvedModel): string => `${m.geometry}/${m.fresnel}/${m.diffuse}${m.multiScatter ? '/ms' : ''}`;

@@ -9,7 +9,7 @@ import { expect, test, type Page } from '@playwright/test';
 import type { ResolvedModel } from '../../src/brdf/index';
 // The reference runs in the page (brdfProbe.referenceTerms); Node imports only the model list.
 import { allModels } from '../../src/brdf/models';
-import { generateInputs, type LabelledInput } from './inputs';
+import { generateInputs, modelLabel, type LabelledInput } from './inputs';
 import { openProbe, WorstTracker } from './compare';
 
 const SEED = Number(process.env.PBR_PARITY_SEED ?? 20250101);
@@ -23,10 +23,9 @@ test.beforeAll(async ({ browser }) => {
 });
 test.afterAll(async () => page.close());
 
-const label = (m: ResolvedModel) => `${m.geometry}/${m.fresnel}/${m.diffuse}${m.multiScatter ? '/ms' : ''}`;
 
 allModels().forEach((model, index) => {
-  test(`evaluateBrdf parity: ${label(model)}`, async () => {
+  test(`evaluateBrdf parity: ${modelLabel(model)}`, async () => {
     const inputs = generateInputs(SEED * 100 + index, PER_MODEL); // disjoint streams per model and per seed
     const strip = inputs.map(({ material, n, v, l }) => ({ material, n, v, l }));
     const gpu = await page.evaluate(([i, m]) => window.brdfProbe.evaluateTerms(i, m), [strip, model] as const);
@@ -49,7 +48,7 @@ allModels().forEach((model, index) => {
         for (let c = 0; c < 3; c++) terms.note('F', `F[${c}]`, g.F[c]!, ref.F[c]!, input);
       }
     });
-    console.log(`${label(model)}: worst error / tolerance: ${lobes.summary()}; terms ${terms.summary()}`);
+    console.log(`${modelLabel(model)}: worst error / tolerance: ${lobes.summary()}; terms ${terms.summary()}`);
     expect(validMismatch, 'inputs where GPU and TS disagree on whether f_r is defined').toBe(0);
     const worstTerm = terms.worst();
     expect(worstTerm.ratio, `worst term ${worstTerm.what}: gpu ${worstTerm.gpu} ref ${worstTerm.ref} at ${JSON.stringify(worstTerm.item)}`).toBeLessThanOrEqual(1);

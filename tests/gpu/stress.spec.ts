@@ -12,6 +12,7 @@ import type { Material, ResolvedModel, Vec3 } from '../../src/brdf/index';
 // The reference runs in the page (brdfProbe.referenceTerms); Node imports only the model list.
 import { allModels } from '../../src/brdf/models';
 import type { ProbeInput } from './probe';
+import { modelLabel } from './inputs';
 import { openProbe } from './compare';
 
 const ROUGHNESS = [0, 1e-4, 0.01, 0.045, 0.089, 0.5, 1];
@@ -85,11 +86,10 @@ test.beforeAll(async ({ browser }) => {
 });
 test.afterAll(async () => page.close());
 
-const label = (m: ResolvedModel) => `${m.geometry}/${m.fresnel}/${m.diffuse}${m.multiScatter ? '/ms' : ''}`;
 
 for (const precision of ['highp', 'mediump'] as const)
   for (const model of allModels())
-    test(`stress grid: ${label(model)} ${precision}`, async () => {
+    test(`stress grid: ${modelLabel(model)} ${precision}`, async () => {
       const inputs = grid();
       const strip = inputs.map(({ material, n, v, l }) => ({ material, n, v, l }));
       const gpu = await page.evaluate(([i, m, p]) => window.brdfProbe.evaluate(i, m, p), [strip, model, precision] as const);
