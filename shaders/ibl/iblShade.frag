@@ -33,11 +33,12 @@ void main() {
   // Filament's guard (shaders/src/common_lighting.fs): n.v clamped away from 0 at silhouettes.
   float NdotV = max(dot(s.n, s.v), TABLE_MIN_NDOTV);
   vec3 R = reflect(-s.v, s.n);
-  if (uDominantDirection) R = specularDominantDirection(s.n, R, roughness);
+  vec3 dfg = dfgLookup(uDfgLut, uDfgLutSize, NdotV, roughness);
+  if (uDominantDirection) R = specularDominantDirection(s.n, R, dfg.z);
   IblLighting L;
   L.prefiltered = textureLod(uPrefiltered, R, roughnessToLod(roughness)).rgb;
   L.irradiance = uIrradianceFromSH ? max(shIrradiance(uSH, s.n), 0.0) : texture(uIrradianceCube, s.n).rgb;
-  L.dfg = dfgLookup(uDfgLut, uDfgLutSize, NdotV, roughness);
+  L.dfg = dfg.xy;
   L.energyLossV = lookupEnergyAndLoss(uIblEnergyTable, NdotV, roughness).y;
   L.energyLossAvg = uEnergyLossAvg;
   L.diffuseFresnel = diffuseFresnelLookup(uDiffuseFresnel, NdotV);

@@ -17,13 +17,13 @@
 
 // #region dominantDirection
 // Where to read the prefiltered map: the mirror direction R for a smooth surface, bent toward the
-// normal as roughness grows, because the real lobe (shadowed below the horizon, wider than the
-// n = v = R lobe it is filtered with) leans that way: Lagarde and de Rousiers 2014, "Moving
-// Frostbite to Physically Based Rendering 3.0", sec. 4.9.3; the form mix(R, n, alpha^2) is
-// Filament's getSpecularDominantDirection (shaders/src/light_indirect.fs), as in three.js.
-vec3 specularDominantDirection(vec3 n, vec3 R, float roughness) {
-  float alpha = alphaFromRoughness(roughness);
-  return normalize(mix(R, n, alpha * alpha));
+// normal as roughness grows and the view grazes, because the real lobe (shadowed below the
+// horizon) leans that way (Lagarde and de Rousiers 2014, "Moving Frostbite to Physically Based
+// Rendering 3.0", sec. 4.9.3). Filament and three.js bend by t = alpha^2 at every view; here t
+// comes from the LUT's third channel, fitted per n.v and roughness so that the prefilter's lobe
+// is closest in L2 to the true one (dominantDirectionMix, src/brdf/integrate/dominantDirection.ts).
+vec3 specularDominantDirection(vec3 n, vec3 R, float t) {
+  return normalize(mix(R, n, t));
 }
 // #endregion dominantDirection
 
@@ -31,9 +31,10 @@ vec3 specularDominantDirection(vec3 n, vec3 R, float roughness) {
 // The DFG LUT holds node values at n.v = i / (N - 1), roughness = j / (N - 1); a bilinear
 // texture read at uv (N - 1) / N + 0.5 / N interpolates between those nodes, so n.v = 1 and
 // roughness = 1 read the edge nodes exactly (not texel centres half a texel inside).
-vec2 dfgLookup(highp sampler2D lut, float lutSize, float NdotV, float roughness) {
+// Returns (scale A, bias B, dominant-direction mix t).
+vec3 dfgLookup(highp sampler2D lut, float lutSize, float NdotV, float roughness) {
   vec2 uv = clamp(vec2(NdotV, roughness), 0.0, 1.0);
-  return texture(lut, uv * (lutSize - 1.0) / lutSize + 0.5 / lutSize).rg;
+  return texture(lut, uv * (lutSize - 1.0) / lutSize + 0.5 / lutSize).rgb;
 }
 // #endregion dfgLookup
 

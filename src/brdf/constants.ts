@@ -41,6 +41,38 @@ export const HALF_VECTOR_MIN_LENGTH_SQ = 1e-12;
  */
 export const TABLE_MIN_NDOTV = 1e-4;
 
+/**
+ * Bisection steps that find, along one ray of the visible-normal disk, where the reflected
+ * direction crosses the horizon (splitSumClipped, src/brdf/integrate/splitSum.ts). 12 steps put
+ * the end of the ray within 2^-12 of the crossing, where the integrand is already ~0 (G -> 0 at
+ * n.l = 0). Measured on the 32^2 table at 256 evaluations: 20 steps improve the max error by
+ * 6e-5 (8.8e-4 -> 8.2e-4); 8 steps double it (2.0e-3).
+ */
+export const SPLIT_SUM_HORIZON_STEPS = 12;
+
+/**
+ * The fitted dominant direction of the split sum (src/brdf/integrate/dominantDirection.ts):
+ * the true lobe is sampled by splitSumClipped's rule at this order (order^2 points); the mix
+ * factor t is found by a scan of SCAN + 1 equally spaced values in [0, BRACKET x the centroid's t]
+ * (the optimum lies between the mirror and the centroid: at roughness 0.3 .. 0.8 it is 0.55 .. 0.8
+ * of the centroid's t, so 1.25 leaves a margin), then golden-section steps around the best of
+ * them (bracket shrunk to 2 / SCAN x 0.618^STEPS = 2e-3 of the search range). Measured on the
+ * 32^2 table against order 8 with a scan of 16: t moves by 0.015 at most, where the lobe is broad
+ * and the direction barely matters (n.v 0.94, roughness 0.8: 0.3 degrees), for 2.5 times less work.
+ */
+export const DOMINANT_DIRECTION_ORDER = 6;
+export const DOMINANT_DIRECTION_BRACKET = 1.25;
+export const DOMINANT_DIRECTION_SCAN = 8;
+export const DOMINANT_DIRECTION_STEPS = 10;
+/** 1 / golden ratio, (sqrt(5) - 1) / 2: the interval kept by each golden-section step (Kiefer 1953). */
+export const GOLDEN_SECTION = (Math.sqrt(5) - 1) / 2;
+/**
+ * Smallest angle between v and n (radians) at which the dominant direction is fitted: at n.v = 1,
+ * R = n and every t gives the same direction (the fit is undefined); t has a smooth limit there,
+ * which the view 1.4 degrees from the normal (n.v = cos 0.025 = 0.9997) stands for.
+ */
+export const DOMINANT_DIRECTION_MIN_VIEW_ANGLE = 0.025;
+
 /** Side of the directional-albedo table E(n.v, roughness) used by multi-scatter compensation. */
 export const ENERGY_LUT_SIZE = 48;
 

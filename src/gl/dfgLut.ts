@@ -4,12 +4,14 @@
  * needs it (<pbr-furnace>'s fast path, the IBL widgets).
  *
  *   import { getDfgLut } from '../gl/dfgLut';
- *   const lut = getDfgLut(renderer, 'schlick-ggx');   // THREE.Texture, size x size, (scale, bias) in .rg
+ *   const lut = getDfgLut(renderer, 'schlick-ggx');   // THREE.Texture, size x size, (scale, bias, t) in .rgb
  *   // GLSL: #include "furnace/dfgLut.glsl", then sampleDfgLut(uLut, NdotV, roughness)
  *
- * Layout: texel (i, j) holds (scale, bias) at n.v = i / (N - 1), roughness = j / (N - 1) (floored
- * at TABLE_MIN_NDOTV and MIN_ROUGHNESS), the node layout of the TS splitSumTable, written by
- * shaders/ibl/dfgLut.frag (GGX visible-normal sampling, Hammersley points). Sample it at
+ * Layout: texel (i, j) holds (scale, bias, t) at n.v = i / (N - 1), roughness = j / (N - 1)
+ * (floored at TABLE_MIN_NDOTV and MIN_ROUGHNESS), the node layout of the TS splitSumTable, written
+ * by shaders/ibl/dfgLut.frag: scale and bias by GGX visible-normal sampling as a product rule
+ * clipped at the horizon (splitSumClipped), t the fitted dominant-direction mix of the split sum
+ * (dominantDirectionMix, src/brdf/integrate/dominantDirection.ts). Sample it at
  * u (N - 1) / N + 0.5 / N (shaders/furnace/dfgLut.glsl, dfgLutUv) so that n.v = 0 and 1,
  * roughness 0 and 1 land on texel centres: the edges are the table's exact nodes, not
  * extrapolations (three.js's 16 x 16 table, addressed at texel centres, reads 0.345 at
@@ -25,7 +27,7 @@ import * as THREE from 'three';
 import type { GeometryModel } from '../brdf/index';
 import { GEOMETRY_MODELS } from '../brdf/index';
 import { buildShader } from './shaderLoader';
-import { variantDefines, variantFromModel } from './variants';
+import { dfgLutDefines, type DfgLutStrategy } from './dfgLutDefines';
 
 /**
  * Default side: 128 (UE4's and Filament's size). Linear interpolation between its nodes errs by
@@ -34,8 +36,13 @@ import { variantDefines, variantFromModel } from './variants';
  * test holds the fast path within 3e-3 of directionalAlbedo at every pixel.
  */
 export const DFG_LUT_DEFAULT_SIZE = 128;
-/** Samples per texel. VNDF at 1024 errs below 2e-3 against the quadrature (tests/gpu/lut.spec.ts). */
-export const DFG_LUT_SAMPLES = 1024;
+/**
+ * Integrand evaluations per texel and how they are placed: the clipped VNDF product rule at 256
+ * errs by < 1e-3 against the quadrature, where Hammersley VNDF needs 1024 for 1.4e-3
+ * (tests/gpu/lut.spec.ts, npm run bench).
+ */
+export const DFG_LUT_SAMPLES = 256;
+export const DFG_LUT_STRATEGY: DfgLutStrategy = 'vndf-clipped';
 
 interface LutEntry {
   target: THREE.WebGLRenderTarget;
@@ -138,16 +145,10 @@ function lutMaterial(geometry: GeometryModel, size: number): THREE.RawShaderMate
   const key = `${geometry}/${size}`;
   let material = materials.get(key);
   if (!material) {
-    const defines = variantDefines(variantFromModel({ geometry }));
     const vertex = buildShader('fullscreen.vert', { stage: 'vertex' });
     const fragment = buildShader('ibl/dfgLut.frag', {
       stage: 'fragment',
-      defines: {
-        BRDF_GEOMETRY: defines.BRDF_GEOMETRY!,
-        DFG_LUT_SIZE: String(size),
-        SPLIT_SUM_SAMPLES: String(DFG_LUT_SAMPLES),
-        SPLIT_SUM_STRATEGY: 'STRATEGY_VNDF',
-      },
+      defines: dfgLutDefines({ geometry, size, samples: DFG_LUT_SAMPLES, strategy: DFG_LUT_STRATEGY }),
     });
     material = new THREE.RawShaderMaterial({
       name: `dfg-lut ${key}`,

@@ -10,7 +10,7 @@
 import * as constants from '../brdf/constants';
 
 /** Constants that GLSL uses as integers (texture sizes, loop bounds). */
-export const INT_CONSTANTS: ReadonlySet<string> = new Set(['ENERGY_LUT_SIZE']);
+export const INT_CONSTANTS: ReadonlySet<string> = new Set(['ENERGY_LUT_SIZE', 'SPLIT_SUM_HORIZON_STEPS', 'DOMINANT_DIRECTION_ORDER', 'DOMINANT_DIRECTION_SCAN', 'DOMINANT_DIRECTION_STEPS']);
 
 /**
  * A float literal GLSL ES 3.00 accepts for x, with enough digits to round-trip in float64

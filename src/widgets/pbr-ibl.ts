@@ -21,7 +21,7 @@
  * imported dynamically, the environment decoded, then precomputed once per page and shared.
  */
 import type { WebGLRenderer } from 'three';
-import { splitSum, type Vec3 } from '../brdf/index';
+import { alphaFromRoughness, dominantDirectionMix, splitSum, type Vec3 } from '../brdf/index';
 import { getPageRenderer, type ClientHandle, type RenderClient } from '../gl/renderer';
 import {
   COMPARE_SIZE, ENV_CUBE_SIZE, PREFILTER_LEVELS, PREFILTER_MAX_LOD, heatRampCss, levelRoughness, prefilterSamplesAt, roughnessToLod,
@@ -78,6 +78,8 @@ export interface PixelReadout {
   /** the GPU LUT at (n.v, roughness), bilinear between its nodes, and the TS quadrature */
   lut: { scale: number; bias: number };
   exact: { scale: number; bias: number };
+  /** t of the read direction normalize(mix(R, n, t)) (dominantDirectionMix; null when bending is off) */
+  directionMix: number | null;
 }
 
 export interface LutCursorReadout {
@@ -576,6 +578,7 @@ export class PbrIbl extends HTMLElement {
       x: at.x, y: at.y, NdotV, roughness: p.roughness,
       splitSum: rgb(img.splitSum), groundTruth: e.groundTruthAt(k), three: e.targets.threeReady ? rgb(img.three) : null,
       lut: this.lutAt(NdotV, p.roughness), exact: { scale: exact.scale, bias: exact.bias },
+      directionMix: p.dominantDirection ? dominantDirectionMix(NdotV, p.roughness, { geometry: p.geometry }) : null,
     };
   }
 
@@ -626,6 +629,8 @@ export class PbrIbl extends HTMLElement {
       ['pixel', `${r.x}, ${r.y}${this.pick ? '' : ' (centre; click a view to pick)'}`],
       ['n·v, roughness', `${r.NdotV.toFixed(3)}, ${r.roughness.toFixed(2)}`],
       ['LUT (scale, bias)', `${r.lut.scale.toFixed(4)}, ${r.lut.bias.toFixed(4)} (exact ${r.exact.scale.toFixed(4)}, ${r.exact.bias.toFixed(4)})`],
+      ['prefiltered map read along', r.directionMix === null ? 'R (bending off)'
+        : `mix(R, n, t), t = ${r.directionMix.toFixed(3)} (fitted; Filament's α² = ${(alphaFromRoughness(r.roughness) ** 2).toFixed(3)})`],
       ['split sum (r, g, b)', rgbText(r.splitSum)],
       ['ground truth (r, g, b)', rgbText(r.groundTruth)],
       ['three.js (r, g, b)', r.three ? rgbText(r.three) : '…'],

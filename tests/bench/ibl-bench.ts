@@ -13,6 +13,7 @@ import type { GeometryModel } from '../../src/brdf/index';
 import { splitSumQuadrature, tableNdotV, tableRoughness } from '../../src/brdf/index';
 import { installShaderErrorReporting } from '../../src/gl/programs';
 import { buildDfgLut, getLut, type LutStrategy } from '../../src/gl/ibl/lut';
+import { DFG_LUT_DEFAULT_SIZE, DFG_LUT_SAMPLES, DFG_LUT_STRATEGY } from '../../src/gl/dfgLut';
 import { loadEnvironment, type EnvironmentId } from '../../src/gl/ibl/environments';
 import { EnvironmentGpu, levelRoughness, type PrefilterSettings } from '../../src/gl/ibl/pipeline';
 import { PREFILTER_LEVELS } from '../../src/gl/ibl/constants';
@@ -53,7 +54,7 @@ export interface LutResult {
   nodesChecked: number;
 }
 
-function lut(o: { geometry: GeometryModel; size: number; samples: number; strategy: LutStrategy }): LutResult {
+function lut(o: { geometry: GeometryModel; size: number; samples: number; strategy: LutStrategy; dominantDirection: boolean }): LutResult {
   buildDfgLut(renderer, o).target.dispose(); // warm-up: compile
   const { target, ms } = buildDfgLut(renderer, o);
   const rgba = new Float32Array(o.size * o.size * 4);
@@ -231,9 +232,15 @@ async function sphere(o: { environment: EnvironmentId; albedo: string; metallic:
   return state;
 }
 
+/** The site's LUT as src/gl/dfgLut.ts makes it (its size, evaluations and strategy), with the dominant-direction fit. */
+function siteLut() {
+  const o = { geometry: 'smith-height-correlated' as const, size: DFG_LUT_DEFAULT_SIZE, samples: DFG_LUT_SAMPLES, strategy: DFG_LUT_STRATEGY, dominantDirection: true };
+  return { ...lut(o), size: o.size, samples: o.samples, strategy: o.strategy };
+}
+
 declare global {
   interface Window {
-    iblBench: { lut: typeof lut; prefilter: typeof prefilter; pmrem: typeof pmrem; sphere: typeof sphere; renderer: string };
+    iblBench: { lut: typeof lut; siteLut: typeof siteLut; prefilter: typeof prefilter; pmrem: typeof pmrem; sphere: typeof sphere; renderer: string };
   }
 }
 
@@ -243,4 +250,4 @@ function rendererName(): string {
   return String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
 }
 
-window.iblBench = { lut, prefilter, pmrem, sphere, renderer: rendererName() };
+window.iblBench = { lut, siteLut, prefilter, pmrem, sphere, renderer: rendererName() };

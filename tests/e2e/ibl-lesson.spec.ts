@@ -30,7 +30,8 @@ test('the lesson renders: math, code from the shaders, try-this box, answers, th
   const source = readFileSync('shaders/ibl/prefilter.glsl', 'utf8');
   expect(source).toContain(listing!.trim().split('\n')[0]!.trim());
   await expect(page.locator('pre code').filter({ hasText: 'float fisLod(' })).toHaveCount(1);
-  await expect(page.locator('pre code').filter({ hasText: 'vec2 dfgLookup(' })).toHaveCount(1);
+  await expect(page.locator('pre code').filter({ hasText: 'vec3 dfgLookup(' })).toHaveCount(1);
+  await expect(page.locator('pre code').filter({ hasText: 'float kernelCorrelation(' })).toHaveCount(1);
   await expect(page.locator('.callout.try')).toHaveCount(1);
   expect(await page.locator('details.answer').count()).toBeGreaterThanOrEqual(3);
   await expect(page.locator('pbr-ibl')).toHaveCount(3);

@@ -116,6 +116,9 @@ for (const material of [
 for (const setup of [
   { environment: 'studio', roughness: 0.3, albedo: '#e8d4b0', metallic: 1 },
   { environment: 'sun-sky', roughness: 0.35, albedo: '#ffffff', metallic: 1 },
+  // The case three.js won before the dominant direction was fitted (Filament's alpha^2 read
+  // too close to the mirror direction at the rim): a rough white metal under the sun.
+  { environment: 'sky', roughness: 0.6, albedo: '#ffffff', metallic: 1 },
 ]) {
   test(`split sum beats three.js PMREM against the ground truth on the same pixels, in less precompute time (${setup.environment})`, async ({ page }) => {
     test.setTimeout(180_000);

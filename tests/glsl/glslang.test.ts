@@ -16,6 +16,7 @@ import { buildShader, SHADER_FILES, translateShaderLog } from '../../src/gl/shad
 import { buildMaterialShaders } from '../../src/gl/programs';
 import { coveredVariants, DIMENSIONS, pairwiseRows } from './variantCoverage';
 import { buildDfgLutShaders, buildProbeShaders } from '../gpu/probePrograms';
+import { DFG_LUT_STRATEGIES } from '../../src/gl/dfgLutDefines';
 
 const GLSLANG = process.env.GLSLANG_VALIDATOR ?? 'glslangValidator';
 const workDir = mkdtempSync(join(tmpdir(), 'pbr-glslang-'));
@@ -96,11 +97,12 @@ describe('glslangValidator: every shader variant compiles as GLSL ES 3.00', () =
     expect(failures.size, report(failures)).toBe(0);
   });
 
-  it('the DFG LUT generator for both strategies and every geometry model', () => {
+  it('the DFG LUT generator for every strategy and geometry model', () => {
     const shaders: Checked[] = [];
     for (const geometry of GEOMETRY_MODELS)
-      for (const strategy of ['ndf', 'vndf'] as const)
-        shaders.push({ label: `dfgLut.frag ${geometry} ${strategy}`, built: buildDfgLutShaders({ size: 32, samples: 256, strategy, geometry }).fragment });
+      for (const strategy of DFG_LUT_STRATEGIES)
+        for (const dominantDirection of [true, false])
+          shaders.push({ label: `dfgLut.frag ${geometry} ${strategy}${dominantDirection ? '' : ' (no direction)'}`, built: buildDfgLutShaders({ size: 32, samples: 256, strategy, geometry, dominantDirection }).fragment });
     const failures = compileAll(shaders);
     expect(failures.size, report(failures)).toBe(0);
   });

@@ -17,8 +17,8 @@
  *     numbers computed in the same JavaScript engine.
  */
 import * as THREE from 'three';
-import type { GeometryModel, Material, Model, Vec3 } from '../../src/brdf/index';
-import { evaluateBlinnPhong, evaluateTerms, resolveModel, splitSum, splitSumMonteCarlo, tableNdotV, tableRoughness } from '../../src/brdf/index';
+import type { GeometryModel, Material, Model, SamplingStrategy, Vec3 } from '../../src/brdf/index';
+import { dominantDirectionMix, evaluateBlinnPhong, evaluateTerms, resolveModel, splitSum, splitSumMonteCarlo, tableNdotV, tableRoughness } from '../../src/brdf/index';
 import { createEnergyTexture } from '../../src/gl/energyTexture';
 import { linkProgram } from '../../src/gl/shaderLoader';
 import { buildMaterialShaders, installShaderErrorReporting } from '../../src/gl/programs';
@@ -47,6 +47,8 @@ export interface LutResult {
   size: number;
   /** (scale, bias) interleaved, row j after row j - 1 */
   data: number[];
+  /** the third channel: the fitted dominant-direction mix t, one per texel, same order */
+  direction: number[];
   /** draw + readback, milliseconds (SwiftShader compiles on first draw: excluded by a warm-up) */
   ms: number;
 }
@@ -184,8 +186,12 @@ class Probe {
     const pixels = run();
     const ms = performance.now() - start;
     const data: number[] = [];
-    for (let k = 0; k < options.size * options.size; k++) data.push(pixels[k * 4]!, pixels[k * 4 + 1]!);
-    return { size: options.size, data, ms };
+    const direction: number[] = [];
+    for (let k = 0; k < options.size * options.size; k++) {
+      data.push(pixels[k * 4]!, pixels[k * 4 + 1]!);
+      direction.push(pixels[k * 4 + 2]!);
+    }
+    return { size: options.size, data, direction, ms };
   }
 
   /**
@@ -237,7 +243,7 @@ function referenceTerms(inputs: readonly ProbeInput[], model: Model = {}): Refer
 }
 
 /** A size x size (scale, bias) table from TS at the LUT's nodes: exact quadrature or Monte Carlo. */
-function referenceSplitSum(o: { size: number; geometry: GeometryModel; strategy: 'quadrature' | 'ndf' | 'vndf'; samples: number }): number[] {
+function referenceSplitSum(o: { size: number; geometry: GeometryModel; strategy: 'quadrature' | SamplingStrategy; samples: number }): number[] {
   const out: number[] = [];
   for (let j = 0; j < o.size; j++)
     for (let i = 0; i < o.size; i++) {
@@ -246,6 +252,14 @@ function referenceSplitSum(o: { size: number; geometry: GeometryModel; strategy:
       const s = o.strategy === 'quadrature' ? splitSum(mu, r, { geometry: o.geometry }) : splitSumMonteCarlo(mu, r, o.samples, o.strategy, { geometry: o.geometry });
       out.push(s.scale, s.bias);
     }
+  return out;
+}
+
+/** dominantDirectionMix at the LUT's nodes, row j after row j - 1. */
+function referenceDominantDirection(o: { size: number; geometry: GeometryModel }): number[] {
+  const out: number[] = [];
+  for (let j = 0; j < o.size; j++)
+    for (let i = 0; i < o.size; i++) out.push(dominantDirectionMix(tableNdotV(i, o.size), tableRoughness(j, o.size), { geometry: o.geometry }));
   return out;
 }
 
@@ -260,6 +274,7 @@ const api = {
   referenceTerms: async (inputs: ProbeInput[], model?: Model) => referenceTerms(inputs, model),
   referenceBlinnPhong: async (inputs: ProbeInput[]) => inputs.map(({ material, n, v, l }) => evaluateBlinnPhong(material, n, v, l)),
   referenceSplitSum: async (o: Parameters<typeof referenceSplitSum>[0]) => referenceSplitSum(o),
+  referenceDominantDirection: async (o: Parameters<typeof referenceDominantDirection>[0]) => referenceDominantDirection(o),
   renderer: () => {
     const gl = get().gl;
     return String(gl.getParameter(gl.RENDERER));

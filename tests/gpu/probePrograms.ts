@@ -5,6 +5,7 @@
 import type { Model, GeometryModel } from '../../src/brdf/index';
 import type { BuiltShader } from '../../src/gl/shaderLoader';
 import { buildShader } from '../../src/gl/shaderLoader';
+import { dfgLutDefines, type DfgLutStrategy } from '../../src/gl/dfgLutDefines';
 import type { MaterialVariant, VariantPrecision } from '../../src/gl/variants';
 import { makeVariant, variantBuildOptions, variantFromModel, variantKey } from '../../src/gl/variants';
 
@@ -36,28 +37,21 @@ export function buildProbeShaders(model: Model = {}, precision: VariantPrecision
   };
 }
 
-export type LutStrategy = 'ndf' | 'vndf';
+export type LutStrategy = DfgLutStrategy;
 
 export interface DfgLutOptions {
   size: number;
   samples: number;
   strategy: LutStrategy;
   geometry: GeometryModel;
+  /** Fit the dominant direction into the third channel (default true). */
+  dominantDirection?: boolean;
 }
 
 export function buildDfgLutShaders(o: DfgLutOptions): ProbeProgramSources {
-  const { defines } = variantBuildOptions(variantFromModel({ geometry: o.geometry }));
   return {
-    key: `dfg/${o.geometry}/${o.strategy}/${o.samples}/${o.size}`,
+    key: `dfg/${o.geometry}/${o.strategy}/${o.samples}/${o.size}/${o.dominantDirection !== false}`,
     vertex: buildShader('fullscreen.vert', { stage: 'vertex' }),
-    fragment: buildShader('ibl/dfgLut.frag', {
-      stage: 'fragment',
-      defines: {
-        BRDF_GEOMETRY: defines.BRDF_GEOMETRY!,
-        DFG_LUT_SIZE: String(o.size),
-        SPLIT_SUM_SAMPLES: String(o.samples),
-        SPLIT_SUM_STRATEGY: o.strategy === 'ndf' ? 'STRATEGY_NDF' : 'STRATEGY_VNDF',
-      },
-    }),
+    fragment: buildShader('ibl/dfgLut.frag', { stage: 'fragment', defines: dfgLutDefines(o) }),
   };
 }

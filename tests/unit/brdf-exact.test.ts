@@ -9,8 +9,10 @@ import {
   Lambda_GGX, energyTable, lookupEnergy, lookupEnergyLost, directionalAlbedo, integrate1D, specularF0,
   sampleUniformHemisphere, pdfUniformHemisphere, sampleCosineHemisphere, pdfCosineHemisphere, sampleGGX_NDF, pdfGGX_NDF,
   sampleGGX_VNDF, pdfGGX_VNDF, hammersley, splitSumTable, tableNdotV, tableRoughness, MIN_ROUGHNESS,
-  shininessFromRoughness, BlinnPhong, energyMu,
+  shininessFromRoughness, BlinnPhong, energyMu, splitSumClipped, dominantDirectionMix,
 } from '../../src/brdf/index';
+import { visibleRayEnd } from '../../src/brdf/integrate/splitSum';
+import { SPLIT_SUM_HORIZON_STEPS } from '../../src/brdf/constants';
 import { N, WHITE_METAL, dir, pathTracerGGX, randomUpper, relErr, seeded, albedoByHalfVectors } from './helpers';
 
 const rand = seeded(2024);
@@ -135,6 +137,117 @@ describe('split-sum against high-precision integration', () => {
       vndf = Math.max(vndf, Math.abs(b.scale - exact.scale) + Math.abs(b.bias - exact.bias));
     }
     expect(vndf).toBeLessThan(ndf);
+  });
+
+  // The clipped rule's premise: along a ray u2 = const of the visible-normal disk, n.l > 0 on one
+  // interval [0, u1max). Checked on 24 rays x 200 points at n.v and roughness across the table
+  // (grazing and mirror-like included), for the sampler the rule uses.
+  test('each ray of the VNDF disk reflects v above the horizon on one interval starting at u1 = 0', () => {
+    const nl = (v: Vec3, u1: number, u2: number, alpha: number) => {
+      const h = sampleGGX_VNDF(v, [u1, u2], alpha);
+      return 2 * (v[0] * h[0] + v[2] * h[2]) * h[2] - v[2];
+    };
+    let rays = 0;
+    for (const mu of [1e-4, 0.01, 0.1, 0.3, 0.5, 0.8, 0.97, 1]) for (const r of [0.01, 0.05, 0.2, 0.5, 0.8, 1]) {
+      const v: Vec3 = [Math.sqrt(1 - mu * mu), 0, mu];
+      const alpha = alphaFromRoughness(r);
+      for (let j = 0; j < 24; j++) {
+        const u2 = (j + 0.5) / 24;
+        expect(nl(v, 0, u2, alpha)).toBeGreaterThan(0);
+        let crossings = 0;
+        for (let k = 1; k <= 200; k++) if ((nl(v, (k - 1) / 200, u2, alpha) > 0) !== (nl(v, k / 200, u2, alpha) > 0)) crossings++;
+        expect(crossings, `n.v ${mu}, r ${r}, u2 ${u2}`).toBeLessThanOrEqual(1);
+        const end = visibleRayEnd(v, u2, alpha);
+        // Bisection: the end is within one step (2^-SPLIT_SUM_HORIZON_STEPS) of the crossing.
+        if (end < 1) expect(nl(v, Math.max(0, end - 2 ** -SPLIT_SUM_HORIZON_STEPS), u2, alpha)).toBeGreaterThan(0);
+        if (end < 1) expect(nl(v, Math.min(1, end + 2 ** -SPLIT_SUM_HORIZON_STEPS), u2, alpha)).toBeLessThanOrEqual(0);
+        rays++;
+      }
+    }
+    expect(rays).toBe(8 * 6 * 24);
+  });
+
+  // The issue's bar for the LUT generator, in float64: 2e-3 at 256 evaluations, better at more.
+  // On a 12 x 12 grid of (n.v, roughness) from grazing to 1; the GPU twin is held to the same
+  // bar on the 32^2 table by tests/gpu/lut.spec.ts.
+  test.each(GEOMETRY_MODELS)('%s: the clipped VNDF product rule is within 2e-3 of the quadrature at 256 points, and converges', (geometry) => {
+    const worst = (samples: number) => {
+      let max = 0;
+      for (let i = 0; i < 12; i++) for (let j = 0; j < 12; j++) {
+        const mu = tableNdotV(i, 12), r = tableRoughness(j, 12);
+        const exact = splitSum(mu, r, { geometry });
+        const c = splitSumClipped(mu, r, samples, { geometry });
+        max = Math.max(max, Math.abs(c.scale - exact.scale), Math.abs(c.bias - exact.bias));
+      }
+      return max;
+    };
+    const [e64, e256, e1024] = [worst(64), worst(256), worst(1024)];
+    expect(e256).toBeLessThanOrEqual(2e-3);
+    expect(e1024).toBeLessThan(e256);
+    expect(e256).toBeLessThan(e64);
+    // ... and beats Hammersley VNDF at the same cost.
+    let hammersleyWorst = 0;
+    for (let i = 0; i < 12; i++) for (let j = 0; j < 12; j++) {
+      const mu = tableNdotV(i, 12), r = tableRoughness(j, 12);
+      const exact = splitSum(mu, r, { geometry });
+      const m = splitSumMonteCarlo(mu, r, 256, 'vndf', { geometry });
+      hammersleyWorst = Math.max(hammersleyWorst, Math.abs(m.scale - exact.scale), Math.abs(m.bias - exact.bias));
+    }
+    expect(e256).toBeLessThan(hammersleyWorst);
+  });
+
+  // The fitted dominant direction, judged independently of the sampled correlation it maximises:
+  // the L2 distance between the normalised true lobe w = f (n.l) (F = 1) and the prefilter's
+  // head-on kernel K_d ~ D(h) (d.l)+ around d = normalize(mix(R, n, t)), by a midpoint rule on a
+  // 0.75-degree grid of the whole sphere (both lobes are >= 5 degrees wide for r >= 0.3).
+  test('the fitted dominant direction is the L2-closest kernel direction, and beats Filament\'s alpha^2', () => {
+    const NT = 240, NP = 480;
+    const grid: [number, number, number, number][] = [];
+    for (let i = 0; i < NT; i++) for (let j = 0; j < NP; j++) {
+      const th = ((i + 0.5) / NT) * Math.PI, ph = ((j + 0.5) / NP) * 2 * Math.PI;
+      grid.push([Math.sin(th) * Math.cos(ph), Math.sin(th) * Math.sin(ph), Math.cos(th), Math.sin(th) * (Math.PI / NT) * ((2 * Math.PI) / NP)]);
+    }
+    const normalised = (f: (l: Vec3) => number) => {
+      const values = grid.map(([x, y, z]) => f([x, y, z]));
+      const total = values.reduce((acc, x, k) => acc + x * grid[k]![3], 0);
+      return values.map((x) => x / total);
+    };
+    const distance = (a: number[], b: number[]) => Math.sqrt(a.reduce((acc, x, k) => acc + (x - b[k]!) ** 2 * grid[k]![3], 0));
+    for (const [mu, r] of [[0.05, 0.6], [0.2, 0.45], [0.4, 0.8], [0.1, 0.3]] as const) {
+      const alpha = alphaFromRoughness(r);
+      const v: Vec3 = [Math.sqrt(1 - mu * mu), 0, mu];
+      const w = normalised((l) => (l[2] > 0 ? evaluateBrdf({ ...WHITE_METAL, roughness: r }, N, v, l).specular[0]! * l[2] : 0));
+      const at = (t: number) => {
+        const m: Vec3 = [-v[0] * (1 - t), 0, mu * (1 - t) + t];
+        const len = Math.hypot(m[0], m[2]);
+        const d: Vec3 = [m[0] / len, 0, m[2] / len];
+        return distance(w, normalised((l) => {
+          const dl = d[0] * l[0] + d[2] * l[2];
+          const sin2 = ((d[0] - l[0]) ** 2 + l[1] ** 2 + (d[2] - l[2]) ** 2) / 4;
+          return dl > 0 ? textbookD(Math.sqrt(1 - sin2), alpha) * dl : 0;
+        }));
+      };
+      const fit = dominantDirectionMix(mu, r);
+      const scan = Array.from({ length: 21 }, (_, k) => at(k / 20));
+      const eFit = at(fit);
+      // Within 1% of the best of 21 values of t (the fit's C is estimated with 64 points).
+      expect(eFit, `n.v ${mu}, r ${r}, t ${fit}`).toBeLessThanOrEqual(1.01 * Math.min(...scan));
+      expect(eFit).toBeLessThan(at(alpha * alpha)); // Filament / three.js
+      expect(eFit).toBeLessThan(scan[0]!); // the mirror direction R
+    }
+  });
+
+  test('the dominant-direction mix: in [0, 1], ~0 for a mirror, growing as the view grazes', () => {
+    for (const mu of [1e-4, 0.1, 0.5, 1]) expect(dominantDirectionMix(mu, 0.01)).toBeLessThan(0.01);
+    for (const r of [0.3, 0.45, 0.6]) {
+      const ts = [0.9, 0.7, 0.4, 0.2, 0.05].map((mu) => dominantDirectionMix(mu, r));
+      for (let k = 1; k < ts.length; k++) expect(ts[k]!, `r ${r}`).toBeGreaterThan(ts[k - 1]!);
+    }
+    for (const mu of [1e-4, 0.3, 0.7, 1]) for (const r of [0.2, 0.5, 0.8, 1]) {
+      const t = dominantDirectionMix(mu, r);
+      expect(t).toBeGreaterThanOrEqual(0);
+      expect(t).toBeLessThanOrEqual(1);
+    }
   });
 
   test('tables are generated at the edges: node 0 is n.v = 0 (floored) and the last node is 1', () => {

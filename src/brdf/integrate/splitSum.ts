@@ -2,7 +2,7 @@ import type { GeometryModel, Model } from '../models';
 import { resolveModel } from '../models';
 import type { Vec3 } from '../vec3';
 import { dot, reflect } from '../vec3';
-import { MIN_ROUGHNESS, PI, TABLE_MIN_NDOTV } from '../constants';
+import { MIN_ROUGHNESS, PI, SPLIT_SUM_HORIZON_STEPS, TABLE_MIN_NDOTV } from '../constants';
 import { G_BY_MODEL } from '../geometry';
 import { G1_Smith } from '../G1_Smith';
 import { gaussLegendre } from './gaussLegendre';
@@ -101,13 +101,14 @@ function* panelNodes(edges: readonly number[], n: number): Generator<[number, nu
   }
 }
 
-export type SamplingStrategy = 'ndf' | 'vndf';
+export type SamplingStrategy = 'ndf' | 'vndf' | 'vndf-clipped';
 
 /**
  * Monte Carlo estimate with n Hammersley samples (what a GPU LUT generator does).
  * NDF sampling: weight G (v.h) / (n.v n.h) (Karis 2013, IntegrateBRDF).
  * VNDF sampling: weight G / G1(v) (Heitz 2018, sec. 4; G1 the exact Smith term that the
  * visible-normal pdf contains, whatever G the model uses).
+ * 'vndf-clipped' is not Monte Carlo: it is splitSumClipped with the same number of evaluations.
  */
 export function splitSumMonteCarlo(
   NdotV: number,
@@ -116,14 +117,14 @@ export function splitSumMonteCarlo(
   strategy: SamplingStrategy,
   model?: Model,
 ): SplitSum {
+  if (strategy === 'vndf-clipped') return splitSumClipped(NdotV, roughness, samples, model);
   const geometry = resolveModel(model).geometry;
   const G = G_BY_MODEL[geometry];
   const mu = Math.min(1, Math.max(NdotV, TABLE_MIN_NDOTV));
   const alpha = alphaFromRoughness(roughness);
   const v: Vec3 = [Math.sqrt(1 - mu * mu), 0, mu];
   const G1v = G1_Smith(mu, alpha);
-  let scale = 0;
-  let bias = 0;
+  const sum: SplitSum = { scale: 0, bias: 0 };
   for (let i = 0; i < samples; i++) {
     const u = hammersley(i, samples);
     const h = strategy === 'ndf' ? sampleGGX_NDF(u, alpha) : sampleGGX_VNDF(v, u, alpha);
@@ -133,12 +134,96 @@ export function splitSumMonteCarlo(
     if (NdotL <= 0 || VdotH <= 0) continue;
     const g = G(mu, NdotL, alpha);
     const w = strategy === 'ndf' ? (g * VdotH) / (mu * h[2]) : g / G1v;
-    const x = 1 - VdotH;
-    const Fc = x * x * x * x * x;
-    scale += (1 - Fc) * w;
-    bias += Fc * w;
+    addFresnelSplit(sum, VdotH, w);
   }
-  return { scale: scale / samples, bias: bias / samples };
+  return { scale: sum.scale / samples, bias: sum.bias / samples };
+}
+
+/** sum += w (1 - Fc, Fc), Fc = (1 - v.h)^5: one sample's share of scale and bias. */
+function addFresnelSplit(sum: SplitSum, VdotH: number, w: number): void {
+  const x = 1 - VdotH;
+  const Fc = x * x * x * x * x;
+  sum.scale += (1 - Fc) * w;
+  sum.bias += Fc * w;
+}
+
+/** Points per axis of splitSumClipped's product rule for a budget of `samples` evaluations. */
+export function clippedOrder(samples: number): number {
+  return Math.max(1, Math.round(Math.sqrt(samples)));
+}
+
+/**
+ * The split sum as a product rule over the visible-normal disk, clipped at the horizon.
+ * VNDF sampling (Heitz 2018) maps (u1, u2) in [0, 1]^2 to h with weight G / G1(v) <= 1, bounded
+ * even at grazing n.v; what a point set handles badly is the kink where l = reflect(v, h) falls
+ * below the horizon and the weight drops to 0. Along each ray u2 = const of the disk, n.l > 0
+ * holds on one interval u1 in [0, u1max) (one crossing, visible at u1 = 0: checked across n.v and
+ * roughness in tests/unit/brdf-exact.test.ts), so u1max is found by bisection
+ * (SPLIT_SUM_HORIZON_STEPS) and the ray is integrated over [0, u1max) only, by Gauss-Legendre,
+ * whose error falls fast on a smooth integrand. u2 takes equally spaced midpoints: the integrand
+ * is periodic in u2, where the midpoint rule converges fast, faster than any power for a smooth
+ * one (Trefethen and Weideman 2014, "The exponentially convergent trapezoidal rule", SIAM Review
+ * 56(3)). samples = order^2 evaluations (clippedOrder). Against the quadrature on the 32^2 table:
+ * 8.8e-4 max at 256 (9.7e-4 on the GPU, tests/gpu/lut.spec.ts), where Hammersley VNDF gives 4.3e-3.
+ */
+export function splitSumClipped(NdotV: number, roughness: number, samples: number, model?: Model): SplitSum {
+  const mu = Math.min(1, Math.max(NdotV, TABLE_MIN_NDOTV));
+  const order = clippedOrder(samples);
+  const sum: SplitSum = { scale: 0, bias: 0 };
+  for (const p of clippedRulePoints(mu, alphaFromRoughness(roughness), order, model)) {
+    if (p.w > 0) addFresnelSplit(sum, p.VdotH, p.w);
+  }
+  return { scale: sum.scale / order, bias: sum.bias / order };
+}
+
+export interface ClippedPoint {
+  /** l = reflect(v, h) */
+  l: Vec3;
+  VdotH: number;
+  /** order x the point's share of the F = 1 integral: u1max w_i G / G1(v), w_i on [0, 1]; 0 below the horizon */
+  w: number;
+}
+
+/**
+ * The order^2 points of the clipped rule for the view v = (sin, 0, n.v): on each ray
+ * u2 = (j + 0.5) / order of the visible-normal disk, Gauss-Legendre nodes on [0, u1max).
+ * Weights sum to order x the directional albedo with F = 1.
+ */
+export function* clippedRulePoints(mu: number, alpha: number, order: number, model?: Model): Generator<ClippedPoint> {
+  const G = G_BY_MODEL[resolveModel(model).geometry];
+  const v: Vec3 = [Math.sqrt(1 - mu * mu), 0, mu];
+  const G1v = G1_Smith(mu, alpha);
+  const { nodes, weights } = gaussLegendre(order);
+  for (let j = 0; j < order; j++) {
+    const u2 = (j + 0.5) / order;
+    const u1Max = visibleRayEnd(v, u2, alpha);
+    for (let i = 0; i < order; i++) {
+      const h = sampleGGX_VNDF(v, [(u1Max * (1 + nodes[i]!)) / 2, u2], alpha);
+      const l = reflect(v, h);
+      const VdotH = dot(v, h);
+      const visible = l[2] > 0 && VdotH > 0;
+      yield { l, VdotH, w: visible ? (u1Max * weights[i]! * G(mu, l[2], alpha)) / (2 * G1v) : 0 };
+    }
+  }
+}
+
+/** n.l of l = reflect(v, h(u1, u2)), h by VNDF sampling. */
+function reflectedNdotL(v: Vec3, u1: number, u2: number, alpha: number): number {
+  const h = sampleGGX_VNDF(v, [u1, u2], alpha);
+  return 2 * dot(v, h) * h[2] - v[2];
+}
+
+/** The u1 at which the ray u2 = const of the visible-normal disk reflects v below the horizon (1 if it never does). */
+export function visibleRayEnd(v: Vec3, u2: number, alpha: number): number {
+  if (reflectedNdotL(v, 1, u2, alpha) > 0) return 1;
+  let lo = 0;
+  let hi = 1;
+  for (let k = 0; k < SPLIT_SUM_HORIZON_STEPS; k++) {
+    const mid = (lo + hi) / 2;
+    if (reflectedNdotL(v, mid, u2, alpha) > 0) lo = mid;
+    else hi = mid;
+  }
+  return (lo + hi) / 2;
 }
 
 export interface SplitSumTableOptions {

@@ -9,19 +9,21 @@
 import * as THREE from 'three';
 import type { GeometryModel } from '../../brdf/index';
 import { buildShader } from '../shaderLoader';
-import { makeVariant, variantDefines } from '../variants';
+import { dfgLutDefines, type DfgLutStrategy } from '../dfgLutDefines';
 import { drawPass } from './programs';
 import { syncRead } from './timing';
 import { DFG_LUT_DEFAULT_SIZE, getDfgLut } from '../dfgLut';
 
 
-export type LutStrategy = 'ndf' | 'vndf';
+export type LutStrategy = DfgLutStrategy;
 
 export interface DfgLutOptions {
   geometry: GeometryModel;
   size: number;
   samples: number;
   strategy: LutStrategy;
+  /** Fit the dominant direction into the third channel (default true, as the site's LUT). */
+  dominantDirection?: boolean;
 }
 
 export interface DfgLut {
@@ -38,16 +40,10 @@ export interface DfgLut {
 const materials = new Map<string, THREE.RawShaderMaterial>();
 
 function lutMaterial(o: DfgLutOptions): THREE.RawShaderMaterial {
-  const key = `${o.geometry}/${o.size}/${o.samples}/${o.strategy}`;
+  const key = `${o.geometry}/${o.size}/${o.samples}/${o.strategy}/${o.dominantDirection !== false}`;
   let m = materials.get(key);
   if (!m) {
-    const { BRDF_GEOMETRY } = variantDefines(makeVariant({ geometry: o.geometry }));
-    const defines = {
-      BRDF_GEOMETRY: BRDF_GEOMETRY!,
-      DFG_LUT_SIZE: String(o.size),
-      SPLIT_SUM_SAMPLES: String(o.samples),
-      SPLIT_SUM_STRATEGY: o.strategy === 'ndf' ? 'STRATEGY_NDF' : 'STRATEGY_VNDF',
-    };
+    const defines = dfgLutDefines(o);
     m = new THREE.RawShaderMaterial({
       name: `pbr-ibl dfgLut ${key}`,
       glslVersion: THREE.GLSL3,

@@ -32,7 +32,7 @@ export const IBL_SCHEMA = {
   irradiance: choice({ name: 'irradiance', attribute: 'irradiance', label: 'Diffuse irradiance', unit: '', default: 'sh',
     options: [{ value: 'sh', label: '9 SH coefficients' }, { value: 'convolution', label: 'Cosine convolution' }] }),
   dominantDirection: bool({ name: 'dominantDirection', attribute: 'dominant-direction', label: 'Bend R toward n (dominant direction)',
-    unit: '', default: true, help: 'Read the prefiltered map along mix(R, n, alpha²), as Filament and three.js do.' }),
+    unit: '', default: true, help: 'Read the prefiltered map along mix(R, n, t), with t fitted per n·v and roughness so the prefilter\'s lobe best matches the BRDF\'s (Filament and three.js use t = alpha² at every view).' }),
   strategy: choice({ name: 'strategy', attribute: 'strategy', label: 'Prefilter sampling', unit: '', default: 'vndf',
     options: [{ value: 'vndf', label: 'GGX visible normals (VNDF)' }, { value: 'ndf', label: 'GGX normals (NDF)' }] }),
   fis: bool({ name: 'fis', attribute: 'fis', label: 'Filtered importance sampling', unit: '', default: true,
