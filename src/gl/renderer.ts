@@ -48,7 +48,8 @@ export interface RenderClient {
   /**
    * Render the client's scene with the shared renderer. The viewport and scissor are already set
    * to a width x height device-pixel rectangle; the client must clear it (scene.background or
-   * renderer.clear) and issue its draws.
+   * renderer.clear) and issue its draws. A draw that has more to do (progressive work) may call
+   * its handle's invalidate(): it is drawn again in a later frame.
    */
   draw(renderer: THREE.WebGLRenderer, width: number, height: number): void;
 }
@@ -215,6 +216,9 @@ export class PageRenderer {
     renderer.setScissor(0, 0, w, h);
     renderer.setScissorTest(true);
     renderer.info.reset();
+    // Clean before the draw, so that a draw which asks for another frame (progressive work)
+    // stays dirty and is drawn again: its invalidate() lands after this line.
+    state.dirty = false;
     client.draw(renderer, w, h);
     const calls = renderer.info.render.calls;
     state.ctx ??= client.canvas.getContext('2d', { alpha: false });
@@ -222,7 +226,6 @@ export class PageRenderer {
     // GL's viewport origin is bottom-left; in image rows the rectangle is the bottom h rows.
     state.ctx?.drawImage(canvas, 0, canvas.height - h, w, h, 0, 0, w, h);
     this.stats.blitMs += performance.now() - t0;
-    state.dirty = false;
     this.stats.drawCalls += calls;
     const per = (this.stats.perWidget[client.renderId] ??= { frames: 0, drawCalls: 0 });
     per.frames++;

@@ -312,8 +312,9 @@ export class PbrIbl extends HTMLElement {
   }
 
   /**
-   * The engine reports a change during a draw: the renderer marks a view clean after its draw
-   * returns, so invalidations are queued to a microtask (after the frame) to take effect.
+   * The engine reports changes during a draw, several per frame (each progressive pass, each
+   * precomputation stage): they are gathered into one microtask after the frame, which
+   * invalidates the views once (widest scope wins) and updates the read-outs once.
    */
   private onEngineChange(scope: ChangeScope): void {
     if (this.invalidationQueued === 'all') return;

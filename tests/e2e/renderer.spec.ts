@@ -127,3 +127,18 @@ test('a lost WebGL context is restored without a reload and every widget redrawn
   expect((await contextCounts(page)).webgl).toBe(1);
   expect(log.errors).toEqual([]);
 });
+
+test('a draw may ask for another frame: a progressive client is drawn until it stops asking', async ({ page }) => {
+  await page.goto('/tests/e2e/fixtures/progressive.html');
+  await page.waitForFunction(() => (window as unknown as { progressive?: unknown }).progressive !== undefined);
+  const s = await waitIdle(page);
+  const { passes, PASSES } = await page.evaluate(() => {
+    const p = (window as unknown as { progressive: { client: { passes: number }; PASSES: number } }).progressive;
+    return { passes: p.client.passes, PASSES: p.PASSES };
+  });
+  // Each pass in its own frame, and no more once the client stops asking.
+  expect(passes).toBe(PASSES);
+  expect(s.perWidget['p']!.frames).toBe(PASSES);
+  await page.waitForTimeout(300);
+  expect((await stats(page)).perWidget['p']!.frames).toBe(PASSES);
+});

@@ -104,3 +104,41 @@ test('sliders never compile: uniform changes reuse the program', async () => {
     expect(after.programs).toBe(first.programs);
   }
 });
+
+// Lesson 11's baked-lighting mistake, numerically: the bumps' shading is painted into the albedo,
+// so it stays put when the light moves, while a normal map's shading follows the light. A grey
+// dielectric without its specular lobe and tone mapping is lit from the left, then the right;
+// each variant's image is divided by the flat one under the same light (decoded from sRGB to
+// linear), leaving its pattern. Baked: the same factor under both lights, so the two patterns
+// agree up to 8-bit rounding; normal-mapped: the lit and shadowed sides of every bump swap.
+// Compared as mean |pattern_left - pattern_right| / mean |pattern_left - 1| over the pixels lit
+// in both flat images (linear value > 0.05, where one 8-bit step is < 3%).
+test('baked lighting ignores the light direction; a normal map follows it', async () => {
+  const rgb = (x: number, y: number, z: number): [number, number, number] => [x, y, z];
+  const uniforms = (x: number) => ({
+    lights: [{ direction: rgb(x, 0, 1), color: rgb(1, 1, 1), intensity: Math.PI }],
+    albedo: rgb(0.6, 0.6, 0.6), metallic: 0, roughness: 0.5, toneMapping: 'none' as const,
+  });
+  const decode = (c: number) => (c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4); // IEC 61966-2-1
+  const green = (px: Uint8Array) => Float64Array.from({ length: px.length / 4 }, (_, k) => decode(px[4 * k + 1]! / 255));
+  const image = async (variant: PartialVariant, x: number) => {
+    await render({ ...variant, terms: { specular: false } }, uniforms(x));
+    return green(await pixels());
+  };
+  const [flatL, flatR] = [await image({}, -1), await image({}, 1)];
+  const pattern = async (variant: PartialVariant, x: number, flat: Float64Array) => (await image(variant, x)).map((y, k) => y / flat[k]!);
+  const lit = [...flatL.keys()].filter((k) => flatL[k]! > 0.05 && flatR[k]! > 0.05);
+  const moved = async (variant: PartialVariant) => {
+    const [a, b] = [await pattern(variant, -1, flatL), await pattern(variant, 1, flatR)];
+    const mean = (f: (k: number) => number) => lit.reduce((s, k) => s + f(k), 0) / lit.length;
+    return mean((k) => Math.abs(a[k]! - b[k]!)) / mean((k) => Math.abs(a[k]! - 1));
+  };
+  const baked = await moved({ mistakes: { bakedLighting: true } });
+  const mapped = await moved({ mistakes: { normalMap: 'tangent' } });
+  console.log(`pattern change when the light moves left to right (relative): baked lighting ${baked.toFixed(3)}, normal map ${mapped.toFixed(3)}; ${lit.length} pixels`);
+  expect(lit.length).toBeGreaterThan(5000);
+  // 0.1: the baked factor is identical under both lights and only 8-bit rounding separates the two
+  // patterns; a pattern that follows the light changes by about as much as it deviates from 1.
+  expect(baked).toBeLessThan(0.1);
+  expect(mapped).toBeGreaterThan(0.5);
+});
