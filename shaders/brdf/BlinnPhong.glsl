@@ -5,10 +5,7 @@
 #include "brdf/evaluateBrdf.glsl"
 
 // #region BlinnPhong
-float BlinnPhong(float NdotH, float shininess) {
-  return NdotH > 0.0 ? pow(NdotH, shininess) : 0.0;
-}
-
+// The exponent of the highlight (n.h)^s (BlinnPhongStable below, the twin of TS BlinnPhong):
 // s = 2 / alpha^2 - 2 (Walter et al. 2007, "Microfacet Models for Refraction through Rough
 // Surfaces", sec. 5.2, the Phong-Beckmann correspondence), clamped at 0. Callers floor the
 // roughness (TS gives Infinity at 0; GLSL would divide by zero).
@@ -27,7 +24,7 @@ vec3 blinnPhongSpecularColor(Material m) {
 }
 
 // (n.h)^s evaluated as exp(s ln n.h) with ln n.h = ln(1 - |n x h|^2) / 2 (NxH2 from a cross
-// product, as D_GGX takes it): the same value as BlinnPhong(NdotH, s), but pow(n.h, s)
+// product, as D_GGX takes it): the same value as TS BlinnPhong(NdotH, s), but pow(n.h, s)
 // multiplies fp32's rounding of n.h (6e-8) by s, and s = 2 / r^4 is 2e8 at roughness 0.01.
 // ln(1 - x) for x < 0.02 by its series -(x + x^2/2 + x^3/3 + x^4/4) (next term below 4e-8 of it).
 // Beyond 45 degrees (x > 1/2) 1 - x would cancel instead, and pow(n.h, s) is the accurate form.

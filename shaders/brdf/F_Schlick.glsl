@@ -21,11 +21,7 @@ vec3 F_Schlick(float VdotH, vec3 F0) {
 }
 // #endregion F_Schlick
 
-// Hemispherical cosine-weighted average of Schlick's F with F90 = 1: (1 + 20 F0) / 21.
-float F_avg_Schlick(float F0) {
-  return F0 + (1.0 - F0) / 21.0;
-}
-
+// Hemispherical cosine-weighted average of Schlick's F with F90 = 1: (1 + 20 F0) / 21, per channel.
 vec3 F_avg_Schlick(vec3 F0) {
   return F0 + (1.0 - F0) / 21.0;
 }

@@ -84,6 +84,18 @@ vec3 fresnel(float VdotH, vec3 F0) {
 // #endregion fresnel
 
 // #region multiScatterLobe
+// The Kulla-Conty lobe f_ms F_ms at one n.l from its per-(n.v, roughness) parts: lossV = 1 - E(n.v)
+// and lossAvg = 1 - E_avg from the energy table `table`, Fms = F_ms_KullaConty(F0, 1 - lossAvg).
+// With multiScatterLobe, twin of multiScatterLobe in src/brdf/evaluateBrdf.ts (which reads the
+// table's E where this reads its stored losses, see brdf/multiScatter.glsl). Outside
+// #if BRDF_MULTI_SCATTER: entries that build the BRDF single-scattering and add the lobe
+// themselves, with lossV, lossAvg and Fms hoisted out of their sample loops, call it too
+// (shaders/furnace/truth.frag, shaders/ibl/groundTruth.frag).
+vec3 multiScatterLobeAt(highp sampler2D table, float lossV, float lossAvg, vec3 Fms, float NdotL, float roughness) {
+  float lossL = lookupEnergyAndLoss(table, NdotL, roughness).y;
+  return f_ms_KullaConty_loss(lossV, lossL, lossAvg) * Fms;
+}
+
 #if BRDF_MULTI_SCATTER
 // 1 - E_avg depends on the roughness alone. An entry whose roughness is one uniform per draw
 // (material.frag) defines BRDF_ENERGY_LOSS_UNIFORM and gets it as uEnergyLossAvg, set once per
@@ -99,8 +111,7 @@ float energyLossAvg(float roughness) { return lookupEnergyLost(uEnergyTable, rou
 vec3 multiScatterLobe(vec3 F0, float NdotV, float NdotL, float roughness) {
   float lost = energyLossAvg(roughness); // 1 - E_avg
   float lossV = lookupEnergyAndLoss(uEnergyTable, NdotV, roughness).y;
-  float lossL = lookupEnergyAndLoss(uEnergyTable, NdotL, roughness).y;
-  return f_ms_KullaConty_loss(lossV, lossL, lost) * F_ms_KullaConty(F0, 1.0 - lost);
+  return multiScatterLobeAt(uEnergyTable, lossV, lost, F_ms_KullaConty(F0, 1.0 - lost), NdotL, roughness);
 }
 #endif
 // #endregion multiScatterLobe

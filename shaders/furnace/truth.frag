@@ -17,18 +17,18 @@
 // are skipped where both of their lobes are zero by definition (metallic = 1, no multi-scatter).
 //
 // Multiple scattering (FURNACE_MULTI_SCATTER): evaluateTerms is built single-scattering and the
-// Kulla-Conty lobe is added in the cosine steps exactly as evaluateBrdf.glsl's multiScatterLobe
-// computes it (the same energy-table lookups and f_ms / F_ms functions, same arguments), with
-// its loop-invariant part, 1 - E_avg (a 47-segment integral per call), computed once per pixel
-// instead of once per sample: evaluateTerms with BRDF_MULTI_SCATTER takes 10x longer here.
+// Kulla-Conty lobe is added in the cosine steps by evaluateBrdf.glsl's multiScatterLobeAt, the
+// function its multiScatterLobe calls (the same energy-table lookups and f_ms / F_ms functions,
+// same arguments), with its loop-invariant parts, 1 - E_avg (a 47-segment integral per call),
+// F_ms and 1 - E(n.v), computed once per pixel instead of once per sample: evaluateTerms with
+// BRDF_MULTI_SCATTER takes 10x longer here.
 // Nothing here reads a table of the fast path: the two renders share only the BRDF (and, with
 // compensation, the energy table that defines the Kulla-Conty lobe itself).
 #include "brdf/evaluateBrdf.glsl"
 #include "brdf/integrate/samplers.glsl"
 #include "furnace/sequence.glsl"
 #include "furnace/sphere.glsl"
-#include "furnace/basis.glsl"
-#include "furnace/cosineSampler.glsl"
+#include "brdf/integrate/basis.glsl"
 
 uniform highp sampler2D uPrevious; // the running sum so far
 uniform bool uKeepPrevious;        // false for the first batch (uPrevious is then not read)
@@ -48,8 +48,9 @@ uniform int uCell;                 // pixels per cell side (odd)
 layout(location = 0) out highp vec4 outSum;
 
 // One loop step: the radiance estimate of one specular (visible-normal) or cosine-weighted sample.
-// lossAvg = 1 - E_avg and Fms: the per-pixel constants of the Kulla-Conty lobe (unused without it).
-vec3 sampleStep(Material m, vec3 n, vec3 v, mat3 toWorld, vec3 vLocal, float G1v, float alpha, float lossAvg, vec3 Fms, vec2 u, bool specularStep) {
+// lossV = 1 - E(n.v), lossAvg = 1 - E_avg and Fms: the per-pixel constants of the Kulla-Conty
+// lobe (unused without it).
+vec3 sampleStep(Material m, vec3 n, vec3 v, mat3 toWorld, vec3 vLocal, float G1v, float alpha, float lossV, float lossAvg, vec3 Fms, vec2 u, bool specularStep) {
   vec3 lLocal;
   float pdf;
   if (specularStep) {
@@ -66,12 +67,7 @@ vec3 sampleStep(Material m, vec3 n, vec3 v, mat3 toWorld, vec3 vLocal, float G1v
   if (!t.valid) return vec3(0.0);
   vec3 lobe = specularStep ? t.specular : t.diffuse;
 #if FURNACE_MULTI_SCATTER
-  if (!specularStep) {
-    float r = clamp(m.roughness, 0.0, 1.0);
-    float lossV = lookupEnergyAndLoss(uEnergyTable, t.NdotV, r).y;
-    float lossL = lookupEnergyAndLoss(uEnergyTable, t.NdotL, r).y;
-    lobe += f_ms_KullaConty_loss(lossV, lossL, lossAvg) * Fms;
-  }
+  if (!specularStep) lobe += multiScatterLobeAt(uEnergyTable, lossV, lossAvg, Fms, t.NdotL, clamp(m.roughness, 0.0, 1.0));
 #endif
   return lobe * (t.NdotL / pdf);
 }
@@ -101,8 +97,11 @@ void main() {
   bool cosineLobes = true;
   float lossAvg = lookupEnergyLost(uEnergyTable, clamp(roughness, 0.0, 1.0)); // 1 - E_avg
   vec3 Fms = F_ms_KullaConty(specularF0(m), 1.0 - lossAvg);
+  // 1 - E(n.v), n.v as evaluateTerms forms it (n and v are the same for every sample).
+  float lossV = lookupEnergyAndLoss(uEnergyTable, dot(normalize(n), normalize(v)), clamp(roughness, 0.0, 1.0)).y;
 #else
   bool cosineLobes = metallic < 1.0;
+  float lossV = 0.0;
   float lossAvg = 0.0;
   vec3 Fms = vec3(0.0);
 #endif
@@ -110,7 +109,7 @@ void main() {
   vec3 sum = vec3(0.0);
   for (int k = 0; k < 2 * uSampleCount; k++) {
     bool specularStep = (k & 1) == 0;
-    if (specularStep || cosineLobes) sum += sampleStep(m, n, v, toWorld, vLocal, G1v, alpha, lossAvg, Fms, furnacePoint(uint(uFirstSample + (k >> 1)), keys), specularStep);
+    if (specularStep || cosineLobes) sum += sampleStep(m, n, v, toWorld, vLocal, G1v, alpha, lossV, lossAvg, Fms, furnacePoint(uint(uFirstSample + (k >> 1)), keys), specularStep);
   }
   outSum = vec4(previous + uRadiance * sum, s.NdotV);
 }

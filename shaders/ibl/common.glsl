@@ -1,6 +1,7 @@
 // Directions shared by every IBL pass: cube-map faces, the equirectangular (latitude-longitude)
 // mapping, a tangent frame, and the two mip-level rules (roughness -> lod, sample pdf -> lod).
 // Constants (IBL_*) are generated from src/gl/ibl/constants.ts by src/gl/ibl/programs.ts.
+#include "brdf/integrate/basis.glsl"
 
 // #region cubeFaceDirection
 // Direction of the point (sc, tc) in [-1, 1]^2 of cube face `face` (0..5 = +x, -x, +y, -y, +z, -z):
@@ -56,17 +57,7 @@ ivec2 equirectTexel(vec3 d, ivec2 size) {
 }
 // #endregion equirect
 
-// Duff, Burgess, Christensen, Hery, Kensler, Liani, Villemin 2017, "Building an Orthonormal
-// Basis, Revisited", JCGT 6(1), listing 3: t, b with (t, b, n) orthonormal, no branch on a
-// degenerate cross product.
-void orthonormalBasis(vec3 n, out vec3 t, out vec3 b) {
-  float s = n.z >= 0.0 ? 1.0 : -1.0;
-  float a = -1.0 / (s + n.z);
-  float c = n.x * n.y * a;
-  t = vec3(1.0 + s * n.x * n.x * a, s * c, -s * n.x);
-  b = vec3(c, s + n.y * n.y * a, -n.y);
-}
-
+// Local (x, y, z) around n -> world, in the orthonormal basis (t, b, n) of brdf/integrate/basis.glsl.
 vec3 toWorld(vec3 local, vec3 n) {
   vec3 t, b;
   orthonormalBasis(n, t, b);

@@ -43,17 +43,15 @@ struct Shading {
   vec3 Fms;
 };
 
-// f(v, l) (n.l): the reference BRDF; its Kulla-Conty lobe is added here with 1 - E_avg hoisted
-// out of the loop (a uniform from the TS table) instead of recomputed per sample.
+// f(v, l) (n.l): the reference BRDF; its Kulla-Conty lobe is added here (evaluateBrdf.glsl's
+// multiScatterLobeAt) with 1 - E_avg (a uniform from the TS table), F_ms and 1 - E(n.v) hoisted
+// out of the loop instead of recomputed per sample.
 vec3 brdfCosine(Shading s, vec3 l) {
   float NdotL = dot(s.n, l);
   if (NdotL <= 0.0) return vec3(0.0);
   BrdfValue f = evaluateBrdf(s.m, s.n, s.v, l);
   vec3 specular = f.specular;
-  if (uMultiScatter) {
-    float lossL = lookupEnergyAndLoss(uIblEnergyTable, NdotL, s.m.roughness).y;
-    specular += s.Fms * f_ms_KullaConty_loss(s.lossV, lossL, uEnergyLossAvg);
-  }
+  if (uMultiScatter) specular += multiScatterLobeAt(uIblEnergyTable, s.lossV, uEnergyLossAvg, s.Fms, NdotL, s.m.roughness);
   return (f.diffuse + specular) * NdotL;
 }
 

@@ -4,17 +4,8 @@
 // importance sampling each direction reads the source mip matching 1 / (N pdf) (fisLod).
 // Compare sh9.glsl: the same quantity from nine numbers.
 #include "brdf/integrate/hammersley.glsl"
+#include "brdf/integrate/samplers.glsl"
 #include "ibl/common.glsl"
-
-// #region sampleCosineHemisphere
-// Malley's method: a uniform point on the unit disc (polar: r = sqrt(u1), phi = 2 pi u2) lifted
-// to the hemisphere around +z. Twin of sampleCosineHemisphere in src/brdf/integrate/samplers.ts.
-vec3 sampleCosineHemisphere(vec2 u) {
-  float r = sqrt(u.x);
-  float phi = 2.0 * PI * u.y;
-  return vec3(r * cos(phi), r * sin(phi), sqrt(max(0.0, 1.0 - u.x)));
-}
-// #endregion sampleCosineHemisphere
 
 // #region irradianceConvolution
 vec3 irradianceConvolution(highp samplerCube env, float sourceSize, vec3 n, int samples, bool fis) {

@@ -27,6 +27,7 @@ export { G_BY_MODEL, V_BY_MODEL } from './geometry';
 export type { SplitSum, SamplingStrategy, SplitSumTableOptions } from './integrate/splitSum';
 export { alphaFromRoughness, splitSumQuadrature, splitSumMonteCarlo, splitSumClipped, splitSumTable, tableNdotV, tableRoughness } from './integrate/splitSum';
 export { dominantDirectionMix } from './integrate/dominantDirection';
+export { goldenSectionMax } from './integrate/goldenSection';
 export type { EnergyTable } from './integrate/energy';
 export { energyTable, lookupEnergy, lookupEnergyAvg, lookupEnergyLost, energyU, energyMu, energyRowRoughness, energyY } from './integrate/energy';
 export * from './integrate/samplers';

@@ -49,6 +49,8 @@ interface LutEntry {
   geometry: GeometryModel;
   size: number;
   generations: number;
+  /** readDfgLut's read-back of the current contents; null until read and after each generate(). */
+  nodes: Float32Array | null;
 }
 
 interface RendererLuts {
@@ -70,7 +72,7 @@ export function getDfgLut(renderer: THREE.WebGLRenderer, geometry: GeometryModel
   const key = `${geometry}/${size}`;
   let entry = luts.entries.get(key);
   if (!entry) {
-    entry = { target: createTarget(renderer, size, geometry), geometry, size, generations: 0 };
+    entry = { target: createTarget(renderer, size, geometry), geometry, size, generations: 0, nodes: null };
     luts.entries.set(key, entry);
     generate(renderer, luts, entry);
   }
@@ -82,10 +84,20 @@ export function dfgLutGenerations(): number {
   return totalGenerations;
 }
 
-/** The LUT's texels read back, (scale, bias) interleaved, row j (roughness) after row j - 1. For tests. */
+/**
+ * The LUT's texels read back, (scale, bias) interleaved, row j (roughness) after row j - 1: for
+ * tests and the IBL widget's readout. The synchronous read-back runs once per LUT (and again
+ * after a context restore regenerates it); every caller gets the same array: do not modify it.
+ */
 export function readDfgLut(renderer: THREE.WebGLRenderer, geometry: GeometryModel, size = DFG_LUT_DEFAULT_SIZE): Float32Array {
   getDfgLut(renderer, geometry, size);
   const entry = rendererLuts(renderer).entries.get(`${geometry}/${size}`)!;
+  entry.nodes ??= readNodes(renderer, entry);
+  return entry.nodes;
+}
+
+function readNodes(renderer: THREE.WebGLRenderer, entry: LutEntry): Float32Array {
+  const size = entry.size;
   const rgba = new Float32Array(size * size * 4);
   if (entry.target.texture.type === THREE.FloatType) {
     renderer.readRenderTargetPixels(entry.target, 0, 0, size, size, rgba);
@@ -173,6 +185,7 @@ function generate(renderer: THREE.WebGLRenderer, luts: RendererLuts, entry: LutE
   renderer.render(luts.scene, luts.camera);
   renderer.setRenderTarget(previous);
   renderer.autoClear = autoClear;
+  entry.nodes = null;
   entry.generations++;
   totalGenerations++;
 }

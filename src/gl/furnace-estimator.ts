@@ -1,6 +1,7 @@
 /**
  * TS twin of the furnace's ground-truth estimator (shaders/furnace/truth.frag with
- * sequence.glsl, basis.glsl, cosineSampler.glsl): the same points, scramble, frame, samplers
+ * furnace/sequence.glsl, brdf/integrate/random.glsl, brdf/integrate/basis.glsl and
+ * brdf/integrate/samplers.glsl): the same points, scramble, frame, samplers
  * and weights, in float64, over the TS reference BRDF. Used to choose sample counts, to test
  * the estimator against the quadrature reference in Node (tests/unit/furnace-estimator.test.ts)
  * and to compare GPU pixels with (tests/e2e/furnace-widget.spec.ts). Pure: no DOM.
@@ -19,10 +20,25 @@ import {
 
 const TWO_32 = 4294967296;
 
+/**
+ * Radiance of the white furnace's environment, in every direction and channel: the furnace
+ * widget's (src/gl/furnace.ts) and the IBL's 'furnace' environment (src/gl/ibl/environments.ts).
+ */
+export const FURNACE_RADIANCE = 1;
+
 /** PCG's LCG multiplier and increment and its output multiplier (Jarzynski and Olano 2020, pcg()). */
 export const PCG_MULTIPLIER = 747796405;
 export const PCG_INCREMENT = 2891336453;
 export const PCG_OUTPUT_MULTIPLIER = 277803737;
+/**
+ * The same three as GLSL defines, for shaders/brdf/integrate/random.glsl's pcgHash: part of the
+ * defines of every program that hashes (the furnace's, src/gl/furnace.ts; the IBL's, iblDefines).
+ */
+export const PCG_DEFINES: Readonly<Record<string, string>> = Object.freeze({
+  PCG_MULTIPLIER: `${PCG_MULTIPLIER}u`,
+  PCG_INCREMENT: `${PCG_INCREMENT}u`,
+  PCG_OUTPUT_MULTIPLIER: `${PCG_OUTPUT_MULTIPLIER}u`,
+});
 /** Bits kept of the Sobol' coordinate: float() of a 24-bit integer is exact, and u < 1. */
 export const SOBOL_BITS = 24;
 const SOBOL_SCALE = 2 ** SOBOL_BITS;

@@ -20,15 +20,14 @@ import { glslFloat } from './glslConstants';
 import { buildShader } from './shaderLoader';
 import { variantDefines, variantFromModel } from './variants';
 import { getDfgLut } from './dfgLut';
-import { TONE_MAPPINGS } from './programs';
+import { TONE_MAPPING_DEFINES } from './programs';
 import {
   FURNACE_MAX_COLUMNS, FURNACE_MAX_ROWS, FURNACE_SPHERE_MARGIN, targetSize, type CanvasLayout, type TargetSize,
 } from './furnace-layout';
 import { HEAT_LOG_MAX, HEAT_LOG_MIN, HEAT_STOPS } from './furnace-heatmap';
-import { PCG_INCREMENT, PCG_MULTIPLIER, PCG_OUTPUT_MULTIPLIER, SOBOL_BITS } from './furnace-estimator';
+import { FURNACE_RADIANCE, PCG_DEFINES, SOBOL_BITS } from './furnace-estimator';
 
-/** Radiance of the white furnace's environment, in every direction. */
-export const FURNACE_RADIANCE = 1;
+export { FURNACE_RADIANCE };
 
 export type FurnaceViewMode = 'image' | 'heat-map';
 const VIEW_IDS: Readonly<Record<FurnaceViewMode, number>> = { image: 0, 'heat-map': 1 };
@@ -51,15 +50,13 @@ const FURNACE_DEFINES: Readonly<Record<string, string>> = {
   FURNACE_HEAT_STOPS: String(HEAT_STOPS.length),
   FURNACE_VIEW_IMAGE: String(VIEW_IDS.image),
   FURNACE_VIEW_HEAT: String(VIEW_IDS['heat-map']),
-  PCG_MULTIPLIER: `${PCG_MULTIPLIER}u`,
-  PCG_INCREMENT: `${PCG_INCREMENT}u`,
-  PCG_OUTPUT_MULTIPLIER: `${PCG_OUTPUT_MULTIPLIER}u`,
+  ...PCG_DEFINES,
   SOBOL_BITS: String(SOBOL_BITS),
   // shaders/color/toneMapping.glsl names its curves (the display uses only encodeSRGB from it).
-  ...Object.fromEntries(TONE_MAPPINGS.map((name, id) => [`TONE_MAPPING_${name.toUpperCase()}`, String(id)])),
+  ...TONE_MAPPING_DEFINES,
 };
 
-/** The loader's sources of one furnace program (also compiled by tests/unit/furnace-shaders.test.ts). */
+/** The loader's sources of one furnace program (also compiled by tests/glsl/furnace-shaders.test.ts). */
 export function buildFurnaceShaders(entry: 'truth' | 'fast' | 'display', geometry: GeometryModel = 'schlick-ggx', multiScatter = false) {
   // The truth evaluates the BRDF single-scattering and adds the Kulla-Conty lobe itself, with its
   // per-pixel constants hoisted out of the sample loop (shaders/furnace/truth.frag).

@@ -11,6 +11,7 @@ import * as THREE from 'three';
 import type { Vec3 } from '../brdf';
 import type { LobeMesh } from '../plots/lobe3d';
 import { BACKGROUND, directionFromAngles } from './materialView';
+import { hexToSrgb } from '../state/color';
 
 /**
  * Viridis at t = 0, 1/8, ..., 1 (sRGB): perceptually uniform and readable in greyscale and by
@@ -24,14 +25,9 @@ export function viridis(t: number): [number, number, number] {
   const x = Math.min(1, Math.max(0, Number.isFinite(t) ? t : 0)) * (VIRIDIS_STOPS.length - 1);
   const i = Math.min(VIRIDIS_STOPS.length - 2, Math.floor(x));
   const f = x - i;
-  const a = hexRgb(VIRIDIS_STOPS[i]!);
-  const b = hexRgb(VIRIDIS_STOPS[i + 1]!);
+  const a = hexToSrgb(VIRIDIS_STOPS[i]!);
+  const b = hexToSrgb(VIRIDIS_STOPS[i + 1]!);
   return [a[0] + (b[0] - a[0]) * f, a[1] + (b[1] - a[1]) * f, a[2] + (b[2] - a[2]) * f];
-}
-
-function hexRgb(hex: string): [number, number, number] {
-  const n = parseInt(hex.slice(1), 16);
-  return [((n >> 16) & 255) / 255, ((n >> 8) & 255) / 255, (n & 255) / 255];
 }
 
 export const LOBE_CAMERA_DISTANCE = 3.4;

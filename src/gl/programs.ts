@@ -42,6 +42,13 @@ export const MAX_LIGHTS = 4;
 export type ToneMapping = 'none' | 'reinhard' | 'aces';
 /** Tone-mapping curves in id order (uToneMapping holds the index). */
 export const TONE_MAPPINGS: readonly ToneMapping[] = ['none', 'reinhard', 'aces'];
+/**
+ * TONE_MAPPING_<NAME> = id of each curve: the names shaders/color/toneMapping.glsl compares
+ * uToneMapping with, in the defines of every program that includes it (material, furnace, IBL).
+ */
+export const TONE_MAPPING_DEFINES: Readonly<Record<string, string>> = Object.freeze(
+  Object.fromEntries(TONE_MAPPINGS.map((name, id) => [`TONE_MAPPING_${name.toUpperCase()}`, String(id)])),
+);
 
 export interface DirectionalLight {
   /** towards the light, world space (normalised by the shader; must not be zero) */
@@ -81,9 +88,7 @@ export const DEFAULT_MATERIAL_UNIFORMS: MaterialUniforms = Object.freeze({
 
 /** Defines every material shader gets besides the variant's. */
 function materialDefines(): Record<string, string> {
-  const defines: Record<string, string> = { MATERIAL_MAX_LIGHTS: String(MAX_LIGHTS) };
-  TONE_MAPPINGS.forEach((name, id) => (defines[`TONE_MAPPING_${name.toUpperCase()}`] = String(id)));
-  return defines;
+  return { MATERIAL_MAX_LIGHTS: String(MAX_LIGHTS), ...TONE_MAPPING_DEFINES };
 }
 
 /**

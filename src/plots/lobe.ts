@@ -22,7 +22,7 @@ import {
   type ResolvedModel,
   type Vec3,
 } from '../brdf';
-import { MIN_ROUGHNESS, alphaFromRoughness } from '../brdf';
+import { MIN_ROUGHNESS, alphaFromRoughness, goldenSectionMax } from '../brdf';
 import { cross, dot, normalize, scale } from '../brdf/vec3';
 import { luminance } from './color';
 
@@ -160,31 +160,9 @@ export interface LobePeak {
   value: number;
 }
 
-const GOLDEN = (Math.sqrt(5) - 1) / 2;
-
-/** Golden-section search for the maximum of f on [a, b] (f unimodal there). */
-function goldenMax(f: (t: number) => number, a: number, b: number, iterations = 80): number {
-  let x1 = b - GOLDEN * (b - a);
-  let x2 = a + GOLDEN * (b - a);
-  let f1 = f(x1);
-  let f2 = f(x2);
-  for (let i = 0; i < iterations && b - a > 1e-12; i++) {
-    if (f1 < f2) {
-      a = x1;
-      x1 = x2;
-      f1 = f2;
-      x2 = a + GOLDEN * (b - a);
-      f2 = f(x2);
-    } else {
-      b = x2;
-      x2 = x1;
-      f2 = f1;
-      x1 = b - GOLDEN * (b - a);
-      f1 = f(x1);
-    }
-  }
-  return (a + b) / 2;
-}
+/** The peak's golden-section refinement: at most this many steps, stopping at a 1e-12 rad bracket. */
+const PEAK_REFINE_STEPS = 80;
+const PEAK_REFINE_TOLERANCE = 1e-12;
 
 /**
  * The maximum of one part of the lobe on the slice: the best sample of `sampleAngles`, refined by
@@ -201,7 +179,7 @@ export function findPeak(params: LobeParams, part: LobePart = 'total', samples?:
   const lo = s[Math.max(0, best - 2)]!.t;
   const hi = s[Math.min(s.length - 1, best + 2)]!.t;
   const f = (t: number) => lobeAtAngle(params, t)[part];
-  const t = hi > lo ? goldenMax(f, lo, hi) : s[best]!.t;
+  const t = hi > lo ? goldenSectionMax(f, lo, hi, PEAK_REFINE_STEPS, PEAK_REFINE_TOLERANCE) : s[best]!.t;
   const value = f(t);
   // The refinement can only improve on the best sample; keep the sample if rounding says otherwise.
   return value >= s[best]![part] ? { t, value } : { t: s[best]!.t, value: s[best]![part] };

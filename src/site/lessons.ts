@@ -9,6 +9,8 @@ import matter from 'gray-matter';
 import { LessonError, createMarkdown, renderMarkdown, type RenderEnv } from './markdown.ts';
 import { renderLessonPage, type NavLink } from './template.ts';
 
+export { lessonUrl } from './template.ts';
+
 export interface LessonMeta {
   /** File name without .md: `03-microfacets`. */
   slug: string;
@@ -30,10 +32,6 @@ export interface RenderedLesson {
 }
 
 const FILE_NAME = /^(\d{2})-[a-z0-9]+(?:-[a-z0-9]+)*\.md$/;
-
-export function lessonUrl(slug: string): string {
-  return `lessons/${slug}.html`;
-}
 
 function readMeta(absolute: string, repoRoot: string): LessonMeta {
   const file = path.relative(repoRoot, absolute).split(path.sep).join('/');

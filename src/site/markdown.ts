@@ -11,6 +11,7 @@ import katexPlugin from '@vscode/markdown-it-katex';
 import katex, { type KatexOptions, type TrustContext } from 'katex';
 import { LINKABLE_TERMS } from '../state/material.ts';
 import { CodeImportError, readCodeImport } from './codeImport.ts';
+import { escapeHtml } from './template.ts';
 
 export class LessonError extends Error {
   override name = 'LessonError';
@@ -82,10 +83,6 @@ const KATEX_OPTIONS: KatexOptions = {
   // \htmlData is an "HTML extension" that strict mode reports; everything else stays an error.
   strict: (code: string) => (code === 'htmlExtension' ? 'ignore' : 'error'),
 };
-
-function escapeHtml(s: string): string {
-  return s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
-}
 
 function where(env: RenderEnv, line0: number): string {
   return `${env.file}:${line0 + 1 + env.lineOffset}`;

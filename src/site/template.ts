@@ -20,6 +20,11 @@ export interface LessonPage {
   next: NavLink | null;
 }
 
+/** A lesson's page, relative to the site root (the index page). */
+export function lessonUrl(slug: string): string {
+  return `lessons/${slug}.html`;
+}
+
 export function escapeHtml(s: string): string {
   return s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
 }
@@ -73,6 +78,6 @@ ${navLink('next', p.next)}
 export function renderLessonList(lessons: readonly LessonMeta[]): string {
   if (!lessons.length) return '<p class="lesson-list-empty">No lessons yet.</p>';
   const items = lessons.map((l) =>
-    `<li><a href="lessons/${escapeHtml(l.slug)}.html">${escapeHtml(l.title)}</a><p>${escapeHtml(l.summary)}</p></li>`);
+    `<li><a href="${escapeHtml(lessonUrl(l.slug))}">${escapeHtml(l.title)}</a><p>${escapeHtml(l.summary)}</p></li>`);
   return `<ol class="lesson-list">\n${items.join('\n')}\n</ol>`;
 }

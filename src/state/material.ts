@@ -12,10 +12,6 @@ function choice<const T extends string>(p: Omit<EnumParam<T>, 'type'>): EnumPara
   return { type: 'enum', ...p };
 }
 
-/** Terms of the Cook-Torrance BRDF that a widget can switch off or show alone. */
-export const TERMS = ['D', 'G', 'F', 'diffuse', 'specular'] as const;
-export type Term = (typeof TERMS)[number];
-
 /** Terms an equation can link to (data-term): the BRDF terms plus the denominator 4 n.l n.v. */
 export const LINKABLE_TERMS = ['D', 'G', 'F', 'denominator', 'diffuse', 'specular'] as const;
 export type LinkableTerm = (typeof LINKABLE_TERMS)[number];

@@ -328,8 +328,9 @@ export class PbrFurnace extends HTMLElement implements RenderClient {
       this.announceCompletion = false;
       for (const w of waiters) w();
     } else {
-      // After this draw returns (the renderer marks the widget clean when it does).
-      queueMicrotask(() => this.handle?.invalidate());
+      // Ask for another frame for the next batch (the renderer marks a client clean before its
+      // draw, so an invalidate() from inside draw() keeps it dirty).
+      this.handle?.invalidate();
     }
   }
 

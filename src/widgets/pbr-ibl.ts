@@ -32,7 +32,8 @@ import { IBL_CONTROL_GROUPS, IBL_GROUP_LABELS, IBL_SCHEMA, SAMPLE_PARAMS, type I
 import type { ModeError } from '../gl/ibl/comparison';
 import type { ChangeScope, EngineStatus, IblEngine } from '../gl/ibl/engine';
 import { ParamStore, attributeToName, type ChangeSource } from '../state/schema';
-import { schemaControl, type Control } from './plot-kit';
+import { BACKGROUND } from '../gl/materialView';
+import { renderMessageBox, schemaControl, unknownAttributes, type Control } from './controls';
 
 type EngineModule = typeof import('../gl/ibl/engine');
 type DisplayModule = typeof import('../gl/ibl/display');
@@ -123,7 +124,6 @@ type Elements = Record<(typeof ELEMENT_NAMES)[number], HTMLElement>;
 
 const NAME_BY_ATTRIBUTE = attributeToName(IBL_SCHEMA);
 const EXTRA_ATTRIBUTES = ['compact', 'label'] as const;
-const GLOBAL_ATTRIBUTE = /^(id|class|style|title|hidden|lang|dir|slot|part|tabindex|inert|translate|is|aria-.*|data-.*|on.*)$/;
 let instanceCounter = 0;
 
 class ViewClient implements RenderClient {
@@ -801,19 +801,11 @@ export class PbrIbl extends HTMLElement {
   }
 
   private renderMessages(): void {
-    const box = this.els.messages;
-    const messages = this.messages;
-    box.querySelector('ul')!.replaceChildren(...messages.map((m) => {
-      const li = document.createElement('li');
-      li.textContent = m;
-      return li;
-    }));
-    box.hidden = messages.length === 0;
+    renderMessageBox(this.els.messages, this.messages);
   }
 
   private checkUnknownAttributes(): void {
-    const known = new Set<string>(PbrIbl.observedAttributes);
-    const unknown = this.getAttributeNames().filter((a) => !known.has(a) && !GLOBAL_ATTRIBUTE.test(a));
+    const unknown = unknownAttributes(this, PbrIbl.observedAttributes);
     const message = unknown.length ? `${unknown.join(', ')}: not an attribute of <pbr-ibl>; ignored.` : null;
     if (message !== this.attributeMessage) {
       this.attributeMessage = message;
@@ -840,7 +832,7 @@ for (const name of Object.keys(IBL_SCHEMA) as IblParamName[]) {
 
 /** Before the engine module has loaded: the page background, through the shared renderer. */
 function renderBlank(renderer: WebGLRenderer): void {
-  renderer.setClearColor(0x1c1e22, 1);
+  renderer.setClearColor(BACKGROUND, 1);
   renderer.clear(true, false, false);
 }
 

@@ -77,7 +77,6 @@ const NAME_BY_ATTRIBUTE = attributeToName(MATERIAL_SCHEMA);
 /** phi steps of the picked point's R(v) integral: ~1e-5 accurate, ~10 ms per pick here. */
 const PICK_REFLECTANCE_PHI_STEPS = 64;
 const EXTRA_ATTRIBUTES = ['compact', 'controls', 'label'] as const;
-/** Attributes any element may carry; anything else that is not ours is reported as a typo. */
 let instanceCounter = 0;
 
 export class PbrMaterial extends HTMLElement implements RenderClient {
@@ -96,6 +95,8 @@ export class PbrMaterial extends HTMLElement implements RenderClient {
   private linkedTerm: LinkableTerm | null = null;
   private pickState: { x: number; y: number; point: Vec3; n: Vec3; v: Vec3 } | null = null;
   private pickDetail: PickDetail | null = null;
+  /** The last picked point's R(v) and what it was computed from (see reflectanceAt). */
+  private reflectanceCache: { key: unknown[]; value: Vec3 } | null = null;
   private controlsMessage: string | null = null;
   private attributeMessage: string | null = null;
   private dragMode: 'light' | 'camera' = 'light';
@@ -173,11 +174,7 @@ export class PbrMaterial extends HTMLElement implements RenderClient {
   }
 
   attributeChangedCallback(attr: string, _old: string | null, value: string | null): void {
-    if (attr === 'compact') {
-      this.buildControls();
-      return;
-    }
-    if (attr === 'controls') {
+    if (attr === 'compact' || attr === 'controls') {
       this.buildControls();
       return;
     }
@@ -295,11 +292,7 @@ export class PbrMaterial extends HTMLElement implements RenderClient {
     const brdf = (toLight: Vec3): BrdfValue => shading === 'blinn-phong'
       ? evaluateBlinnPhong(material, s.n, s.v, toLight)
       : evaluateBrdf(material, s.n, s.v, toLight, model);
-    const total = (toLight: Vec3): Vec3 => {
-      const f = brdf(toLight);
-      return [f.diffuse[0] + f.specular[0], f.diffuse[1] + f.specular[1], f.diffuse[2] + f.specular[2]];
-    };
-    const reflectance = directionalReflectance(total, s.n, s.v, alphaFromRoughness(material.roughness), PICK_REFLECTANCE_PHI_STEPS);
+    const reflectance = this.reflectanceAt(brdf, material, model, shading, s.n, s.v);
     this.pickDetail = { canvas: { x: s.x, y: s.y }, point: s.point, n: s.n, v: s.v, l, material, model, shading, terms, lobes: brdf(l), reflectance };
     const m = this.els.marker;
     m.style.left = `${s.x}px`;
@@ -312,6 +305,28 @@ export class PbrMaterial extends HTMLElement implements RenderClient {
         : 'Picked a point where the light is below the horizon: the BRDF is zero there.';
       this.dispatchEvent(new CustomEvent<PickDetail>('pbr-pick', { bubbles: true, composed: true, detail: this.pickDetail }));
     }
+  }
+
+  /**
+   * R(v) of the picked point, the slow part of a pick. It depends only on the material, the
+   * model, the shading and the point's n and v (not on the lights or the display), so it is
+   * recomputed only when one of those changes; each pick gets its own copy of the array.
+   */
+  private reflectanceAt(
+    brdf: (toLight: Vec3) => BrdfValue, material: Material, model: ResolvedModel, shading: PickDetail['shading'], n: Vec3, v: Vec3,
+  ): Vec3 {
+    const key: unknown[] = [shading, ...material.albedo, material.metallic, material.roughness, ...Object.values(model), ...n, ...v];
+    const cached = this.reflectanceCache;
+    if (cached && cached.key.length === key.length && cached.key.every((k, i) => Object.is(k, key[i]))) {
+      return [...cached.value];
+    }
+    const total = (toLight: Vec3): Vec3 => {
+      const f = brdf(toLight);
+      return [f.diffuse[0] + f.specular[0], f.diffuse[1] + f.specular[1], f.diffuse[2] + f.specular[2]];
+    };
+    const value = directionalReflectance(total, n, v, alphaFromRoughness(material.roughness), PICK_REFLECTANCE_PHI_STEPS);
+    this.reflectanceCache = { key, value };
+    return [...value];
   }
 
   // ---- rendering of the DOM parts -------------------------------------------------------

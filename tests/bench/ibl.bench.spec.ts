@@ -82,7 +82,7 @@ test('IBL benchmark: LUT, prefiltered chain, PMREM, sphere', async ({ page }) =>
     machine,
     notes: [
       'Times are warm (each configuration run once untimed first) and end with a read-back of the result: there is no timer query here and gl.finish returns at once.',
-      'LUT error: max and mean |GPU - splitSumQuadrature| over a 33 x 33 subset of the nodes (both edges included), height-correlated Smith. "VNDF clipped" is the product rule clipped at the horizon (splitSumClipped), what the site uses; samples = integrand evaluations. These times are the integration alone; the site\'s LUT also fits the dominant direction into its third channel (siteLut: its time with the fit).',
+      'LUT error: max and mean |GPU - splitSumQuadrature| over a 33 x 33 subset of the nodes (both edges included), height-correlated Smith. "VNDF clipped" is the product rule clipped at the horizon (splitSumClipped), what the site uses; samples = integrand evaluations. These times are the integration alone; the site\'s LUT also fits the dominant direction into its third channel, and its time with the fit is given separately.',
       'Prefiltered chain error: RMSE over 256 Fibonacci directions and RGB, divided by the mean of the reference, per mip (mip m holds roughness 1 - sqrt(1 - m / 5)); the reference is the prefilter integral evaluated against the equirect itself with 8192 MIS samples per technique. Mip 0 (the mirror) is a copy and not listed.',
       `Sphere: ${SPHERE_GROUND_TRUTH_SAMPLES} ground-truth samples per pixel, ${SPHERE_PREFILTER_SAMPLES} VNDF + FIS prefilter samples, SH irradiance, errors in linear radiance on the same pixels; precompute = environment cube + prefiltered chain + SH (ours) or PMREMGenerator.fromEquirectangular (three.js).`,
     ],

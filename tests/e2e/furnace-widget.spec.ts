@@ -84,8 +84,8 @@ test.describe('white metal', () => {
       console.log(`r=${s.roughness}: ${px.truth.length} pixels, n.v ${Math.min(...px.NdotV).toFixed(3)}..1, worst |truth - E| ${worstTruth.toExponential(2)}, |fast - E| ${worstFast.toExponential(2)}`);
       expect(worstTruth, `r=${s.roughness} truth vs directionalAlbedo`).toBeLessThan(UNCOMPENSATED_BAR);
       // The fast path is a 128^2 LUT of the clipped VNDF rule at 256 evaluations per texel:
-      // error < 1e-3 (tests/gpu/lut.spec.ts) plus bilinear interpolation, < 6e-4 on this sphere's
-      // n.v range.
+      // error about 1e-3, measured by npm run bench (tests/gpu/lut.spec.ts holds it to 2e-3), plus
+      // bilinear interpolation, < 6e-4 on this sphere's n.v range.
       expect(worstFast, `r=${s.roughness} fast vs directionalAlbedo`).toBeLessThan(3e-3);
     }
     // The lesson's observation: at roughness 1 the rim is brighter than the centre (0.31).
@@ -128,7 +128,8 @@ test.describe('white metal', () => {
     const lut = await page.evaluate((n) => window.__dfg.read('schlick-ggx', n), size);
     expect(lut.length).toBe(size * size * 2);
     // Row j = roughness j / (N - 1), column i = n.v i / (N - 1), as the TS tables: nodes against
-    // the quadrature (the clipped VNDF rule, 256 evaluations per texel: < 1e-3, tests/gpu/lut.spec.ts).
+    // the quadrature (the clipped VNDF rule, 256 evaluations per texel: about 1e-3, measured by
+    // npm run bench; tests/gpu/lut.spec.ts holds it to 2e-3).
     for (const [i, j] of [[size - 1, size - 1], [0, size - 1], [size - 1, 0], [64, 32], [10, 100], [127, 13]] as const) {
       const { scale, bias } = splitSum(tableNdotV(i, size), tableRoughness(j, size));
       const k = (j * size + i) * 2;

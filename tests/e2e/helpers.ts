@@ -1,6 +1,7 @@
 /** Shared helpers for the e2e specs: console capture, renderer stats, canvas pixels, contexts. */
 import { expect, type Page } from '@playwright/test';
 import { createRequire } from 'node:module';
+import type { RendererStats } from '../../src/gl/renderer';
 
 export interface ConsoleLog {
   errors: string[];
@@ -54,17 +55,8 @@ export async function contextCounts(page: Page): Promise<{ webgl: number; twod: 
   return page.evaluate(() => (window as unknown as { __ctx: { webgl: number; twod: number; lost: number } }).__ctx);
 }
 
-export interface Stats {
-  frames: number;
-  drawCalls: number;
-  perWidget: Record<string, { frames: number; drawCalls: number }>;
-  contexts: number;
-  contextLosses: number;
-  contextRestores: number;
-  programs: number;
-  lastFrameMs: number;
-  blitMs: number;
-}
+/** The page renderer's counters (window.__pbrRenderer.stats), as src/gl/renderer.ts defines them. */
+export type Stats = RendererStats;
 
 /** Wait until the page's renderer exists and has drawn everything in view that was dirty. */
 export async function waitIdle(page: Page): Promise<Stats> {

@@ -30,8 +30,10 @@ for (const roughness of [0.1, 0.5, 1]) {
     const values = maskedValues(im, im.splitSum);
     expect(values.length).toBeGreaterThan(3 * 10_000); // the sphere covers ~13 900 of 160^2 pixels
     // 0.005 (the issue's bar): in a uniform white environment prefiltered = 1 and E(n) = pi
-    // exactly, so what is left is the LUT's scale + bias (1024 VNDF samples, within 2e-3 of the
-    // quadrature) against the energy table's E(v) that the compensation adds back.
+    // exactly, so what is left is the LUT's scale + bias (256 evaluations of the horizon-clipped
+    // VNDF rule per texel, src/gl/dfgLut.ts DFG_LUT_SAMPLES / DFG_LUT_STRATEGY: about 1e-3 from the
+    // quadrature, measured at 128^2 by npm run bench; tests/gpu/lut.spec.ts holds it to 2e-3 on
+    // 32^2) against the energy table's E(v) that the compensation adds back.
     const worst = Math.max(...values.map((v) => Math.abs(v - 1)));
     expect(worst).toBeLessThanOrEqual(0.005);
     expect(log.errors).toEqual([]);
@@ -152,8 +154,9 @@ test('the DFG LUT the split sum reads agrees with the TS quadrature (splitSum) t
       }
     return max;
   });
-  // 2e-3: the issue's bar; src/gl/dfgLut.ts renders 1024 VNDF samples per texel, which
-  // tests/gpu/lut.spec.ts holds within it over the whole table.
+  // 2e-3: the issue's bar; src/gl/dfgLut.ts renders 256 evaluations of the horizon-clipped VNDF
+  // rule per texel (DFG_LUT_SAMPLES / DFG_LUT_STRATEGY), about 1e-3 from the quadrature measured
+  // at 128^2 by npm run bench, and tests/gpu/lut.spec.ts holds it to 2e-3 over a whole 32^2 table.
   expect(worst).toBeLessThanOrEqual(2e-3);
 });
 

@@ -1,8 +1,9 @@
 /**
- * Every lesson, as a reader meets it: the page loads with no console error, every
- * <pbr-material> on it renders (each is scrolled into view, since out-of-view widgets are not
- * drawn) and shows no bad-input message (a wrong attribute in a lesson shows up here), there is
- * one WebGL context, and axe-core finds no serious or critical violation. The lesson's first
+ * Every lesson, as a reader meets it: the page loads with no console error, every widget on it
+ * (<pbr-material>, <pbr-lobe>, <pbr-energy>, <pbr-furnace>, <pbr-ibl>) is scrolled into view
+ * (out-of-view widgets are not drawn) and shows no bad-input message (a wrong attribute in a
+ * lesson shows up here), every <pbr-material> renders, there is one WebGL context whenever the
+ * page has any widget, and axe-core finds no serious or critical violation. The lesson's first
  * material widget is a screenshot golden (what the reader sees first; byte-stable here).
  */
 import { expect, test } from '@playwright/test';
@@ -12,6 +13,8 @@ import { captureConsole, contextCounts, countContexts, expectRendered, seriousAx
 
 const ROOT = path.resolve(import.meta.dirname, '../..');
 const lessons = listLessons(path.join(ROOT, 'lessons'), ROOT);
+/** Every custom element of src/widgets; each exposes `messages` (its bad-input messages). */
+const WIDGET_TAGS = ['pbr-material', 'pbr-lobe', 'pbr-energy', 'pbr-furnace', 'pbr-ibl'] as const;
 
 for (const lesson of lessons) {
   test(`${lesson.slug}: loads cleanly, widgets render, axe clean`, async ({ page }) => {
@@ -21,20 +24,31 @@ for (const lesson of lessons) {
     await page.goto(`/lessons/${lesson.slug}.html`);
     await waitIdle(page);
     await expect(page.getByRole('heading', { level: 1 })).toHaveText(lesson.title);
-    const count = await page.locator('pbr-material').count();
-    for (let i = 0; i < count; i++) {
-      const w = page.locator('pbr-material').nth(i);
-      await w.scrollIntoViewIfNeeded();
-      await waitIdle(page);
-      const sel = await w.evaluate((el) => {
-        el.setAttribute('data-test-index', String([...document.querySelectorAll("pbr-material")].indexOf(el as never)));
-        return `pbr-material[data-test-index="${el.getAttribute('data-test-index')}"]`;
-      });
-      await expectRendered(page, sel);
-      const messages = await w.evaluate((el) => (el as unknown as { messages: string[] }).messages);
-      expect(messages, `widget ${i} of ${lesson.slug}`).toEqual([]);
+    // No other pbr-* tag: a misspelt widget tag would otherwise render nothing, unnoticed.
+    const tags = await page.evaluate(() => [...new Set([...document.querySelectorAll('*')].map((el) => el.localName).filter((t) => t.startsWith('pbr-')))]);
+    expect(tags.filter((t) => !(WIDGET_TAGS as readonly string[]).includes(t)), `unknown widget tags in ${lesson.slug}`).toEqual([]);
+    let widgets = 0;
+    for (const tag of WIDGET_TAGS) {
+      const count = await page.locator(tag).count();
+      widgets += count;
+      for (let i = 0; i < count; i++) {
+        const w = page.locator(tag).nth(i);
+        await w.scrollIntoViewIfNeeded();
+        await waitIdle(page);
+        if (tag === 'pbr-material') {
+          const sel = await w.evaluate((el) => {
+            el.setAttribute('data-test-index', String([...document.querySelectorAll('pbr-material')].indexOf(el as never)));
+            return `pbr-material[data-test-index="${el.getAttribute('data-test-index')}"]`;
+          });
+          await expectRendered(page, sel);
+        }
+        const messages = await w.evaluate((el) => (el as unknown as { messages: string[] }).messages);
+        expect(Array.isArray(messages), `${tag} ${i} of ${lesson.slug} exposes messages`).toBe(true);
+        expect(messages, `${tag} ${i} of ${lesson.slug}`).toEqual([]);
+      }
     }
-    if (count) expect((await contextCounts(page)).webgl).toBe(1);
+    if (widgets) expect((await contextCounts(page)).webgl).toBe(1);
+    const count = await page.locator('pbr-material').count();
     if (count) {
       const first = page.locator('pbr-material').first();
       await first.scrollIntoViewIfNeeded();

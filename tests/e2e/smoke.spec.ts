@@ -3,6 +3,8 @@
  * non-blank canvas, lists the lessons, and logs no console error; the sample lesson too.
  */
 import { expect, test } from '@playwright/test';
+import path from 'node:path';
+import { lessonUrl, listLessons, publishedLessons } from '../../src/site/lessons.ts';
 import { captureConsole, countContexts, contextCounts, expectRendered, waitIdle } from './helpers';
 
 test('index: live sphere renders, lessons listed, no console errors', async ({ page }) => {
@@ -29,7 +31,13 @@ test('index lists published lessons in order and no drafts', async ({ page }) =>
   const hrefs = await links.evaluateAll((as) => as.map((a) => a.getAttribute('href')!));
   expect(hrefs).not.toContain('lessons/00-sample.html');
   const numbers = hrefs.map((h) => Number(/lessons\/(\d\d)-/.exec(h)?.[1]));
+  // Not vacuous: an empty list, or links whose number did not parse (NaN), would sort "fine".
+  expect(numbers.length).toBeGreaterThan(0);
+  expect(numbers.every(Number.isFinite), `hrefs: ${hrefs.join(', ')}`).toBe(true);
   expect(numbers).toEqual([...numbers].sort((x, y) => x - y));
+  // Exactly the published lessons of lessons/, in their order (drafts excluded).
+  const root = path.resolve(import.meta.dirname, '../..');
+  expect(hrefs).toEqual(publishedLessons(listLessons(path.join(root, 'lessons'), root)).map((l) => lessonUrl(l.slug)));
 });
 
 test('sample lesson: math typeset at build time, widgets render, no console errors', async ({ page }) => {

@@ -5,67 +5,15 @@
  * LUT generator. Runs in Node before the browser tests (npm run test:glsl), so a shader that
  * does not compile fails in seconds, with the original file:line.
  */
-import { spawnSync } from 'node:child_process';
-import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
-import { afterAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { allModels, GEOMETRY_MODELS } from '../../src/brdf/index';
-import type { BuiltShader, ShaderFileSet } from '../../src/gl/shaderLoader';
-import { buildShader, SHADER_FILES, translateShaderLog } from '../../src/gl/shaderLoader';
+import type { ShaderFileSet } from '../../src/gl/shaderLoader';
+import { buildShader } from '../../src/gl/shaderLoader';
 import { buildMaterialShaders } from '../../src/gl/programs';
 import { coveredVariants, DIMENSIONS, pairwiseRows } from './variantCoverage';
 import { buildDfgLutShaders, buildProbeShaders } from '../gpu/probePrograms';
 import { DFG_LUT_STRATEGIES } from '../../src/gl/dfgLutDefines';
-
-const GLSLANG = process.env.GLSLANG_VALIDATOR ?? 'glslangValidator';
-const workDir = mkdtempSync(join(tmpdir(), 'pbr-glslang-'));
-afterAll(() => rmSync(workDir, { recursive: true, force: true }));
-
-function requireGlslang(): void {
-  const probe = spawnSync(GLSLANG, ['--version'], { encoding: 'utf8' });
-  if (probe.error || probe.status !== 0)
-    throw new Error(`${GLSLANG} not found: install it with \`sudo apt-get install -y glslang-tools\` (or set GLSLANG_VALIDATOR)`);
-}
-
-interface Checked {
-  label: string;
-  built: BuiltShader;
-}
-
-/** Compile shaders in batches of one glslangValidator process; returns label -> log (errors only). */
-function compileAll(shaders: readonly Checked[], files: ShaderFileSet = SHADER_FILES): Map<string, string> {
-  requireGlslang();
-  const failures = new Map<string, string>();
-  const BATCH = 100;
-  for (let start = 0; start < shaders.length; start += BATCH) {
-    const batch = shaders.slice(start, start + BATCH);
-    const paths = batch.map((s, k) => {
-      const path = join(workDir, `${start + k}.${s.built.stage === 'vertex' ? 'vert' : 'frag'}`);
-      writeFileSync(path, s.built.code);
-      return path;
-    });
-    const run = spawnSync(GLSLANG, paths, { encoding: 'utf8', maxBuffer: 64 << 20 });
-    if (run.error) throw run.error;
-    // Output: each file's path on its own line, followed by that file's messages.
-    const logs = new Map<string, string[]>();
-    let current: string | undefined;
-    for (const line of `${run.stdout}\n${run.stderr}`.split('\n')) {
-      if (paths.includes(line.trim())) current = line.trim();
-      else if (current && line.trim()) logs.get(current)?.push(line) ?? logs.set(current, [line]);
-    }
-    batch.forEach((s, k) => {
-      const log = (logs.get(paths[k]!) ?? []).join('\n');
-      if (/ERROR:/.test(log)) failures.set(s.label, translateShaderLog(log, files));
-    });
-    if (run.status !== 0 && failures.size === 0) throw new Error(`glslangValidator exited ${run.status} without a parsable error:\n${run.stdout}${run.stderr}`);
-  }
-  return failures;
-}
-
-function report(failures: Map<string, string>): string {
-  return [...failures].map(([label, log]) => `--- ${label}\n${log}`).join('\n');
-}
+import { type Checked, compileAll, report } from './glslang';
 
 describe('glslangValidator: every shader variant compiles as GLSL ES 3.00', () => {
   it('the covering set reaches every pair of variant choices', () => {

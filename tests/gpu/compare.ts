@@ -1,5 +1,5 @@
-/** Tolerance bookkeeping for the GPU-vs-TS specs. */
-import type { Page } from '@playwright/test';
+/** Tolerance bookkeeping and the shared probe page for the GPU-vs-TS specs. */
+import { test, type Page } from '@playwright/test';
 
 /**
  * GLSL vs TS tolerance: 1e-3 relative, or 1e-6 absolute where the reference is below 1e-3
@@ -67,4 +67,23 @@ export async function openProbe(page: Page): Promise<void> {
   await freezeDevClient(page);
   await page.goto('/tests/gpu/probe.html');
   await page.waitForFunction(() => document.body.dataset.probe === 'ready');
+}
+
+/**
+ * One probe page for all the tests of the calling spec file, which then run serially in it:
+ * opened once before them (openProbe), closed after. Call at the top level of a spec; returns
+ * the page, for use inside the tests.
+ */
+export function useSerialProbePage(): () => Page {
+  let page: Page | undefined;
+  test.describe.configure({ mode: 'serial' });
+  test.beforeAll(async ({ browser }) => {
+    page = await browser.newPage();
+    await openProbe(page);
+  });
+  test.afterAll(async () => page?.close());
+  return () => {
+    if (!page) throw new Error('the probe page is not open: use it inside a test');
+    return page;
+  };
 }

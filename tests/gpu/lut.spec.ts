@@ -6,14 +6,14 @@
  * shader) for the GLSL code itself; and its third channel, the fitted dominant direction, with
  * dominantDirectionMix. Prints max and mean error per strategy and sample count.
  */
-import { expect, test, type Page } from '@playwright/test';
+import { expect, test } from '@playwright/test';
 import type { GeometryModel } from '../../src/brdf/index';
 // The reference runs in the page (brdfProbe.referenceSplitSum); Node imports only what has no
 // data files (the dominant-direction correlation needs none).
 import { GEOMETRY_MODELS } from '../../src/brdf/models';
 import { alphaFromRoughness, tableNdotV, tableRoughness } from '../../src/brdf/integrate/splitSum';
 import type { LutResult } from './probe';
-import { openProbe } from './compare';
+import { useSerialProbePage } from './compare';
 import { DFG_LUT_STRATEGIES, type DfgLutStrategy } from '../../src/gl/dfgLutDefines';
 import { DOMINANT_DIRECTION_MIN_VIEW_ANGLE } from '../../src/brdf/constants';
 import { kernelCorrelation, trueLobePoints } from '../../src/brdf/integrate/dominantDirection';
@@ -50,19 +50,13 @@ const TWIN_MAX_ERROR = 5e-4;
  */
 const DIRECTION_TWIN_MAX_LOSS = 1e-3;
 
-let page: Page;
-test.describe.configure({ mode: 'serial' });
-test.beforeAll(async ({ browser }) => {
-  page = await browser.newPage();
-  await openProbe(page);
-});
-test.afterAll(async () => page.close());
+const page = useSerialProbePage();
 
 const exactCache = new Map<GeometryModel, number[]>();
 async function exactTable(geometry: GeometryModel): Promise<number[]> {
   let t = exactCache.get(geometry);
   if (!t) {
-    t = await page.evaluate((o) => window.brdfProbe.referenceSplitSum(o), { size: SIZE, geometry, strategy: 'quadrature' as const, samples: 0 });
+    t = await page().evaluate((o) => window.brdfProbe.referenceSplitSum(o), { size: SIZE, geometry, strategy: 'quadrature' as const, samples: 0 });
     exactCache.set(geometry, t);
   }
   return t;
@@ -83,7 +77,7 @@ function errors(gpu: readonly number[], ref: ArrayLike<number>, firstColumn = 0)
 }
 
 async function monteCarloTable(geometry: GeometryModel, strategy: DfgLutStrategy, samples: number): Promise<number[]> {
-  return page.evaluate((o) => window.brdfProbe.referenceSplitSum(o), { size: SIZE, geometry, strategy, samples });
+  return page().evaluate((o) => window.brdfProbe.referenceSplitSum(o), { size: SIZE, geometry, strategy, samples });
 }
 
 async function tsMonteCarloError(geometry: GeometryModel, strategy: 'ndf' | 'vndf', samples: number): Promise<number> {
@@ -93,7 +87,7 @@ async function tsMonteCarloError(geometry: GeometryModel, strategy: 'ndf' | 'vnd
 }
 
 async function lut(geometry: GeometryModel, strategy: DfgLutStrategy, samples: number): Promise<LutResult> {
-  return page.evaluate((o) => window.brdfProbe.splitSumLut(o), { size: SIZE, samples, strategy, geometry });
+  return page().evaluate((o) => window.brdfProbe.splitSumLut(o), { size: SIZE, samples, strategy, geometry });
 }
 
 for (const geometry of GEOMETRY_MODELS)
@@ -140,7 +134,7 @@ for (const strategy of DFG_LUT_STRATEGIES)
 test('the LUT\'s third channel, the fitted dominant-direction mix, matches its TS twin', async () => {
   for (const geometry of GEOMETRY_MODELS) {
     const result = await lut(geometry, 'vndf-clipped', 256);
-    const twin = await page.evaluate((o) => window.brdfProbe.referenceDominantDirection(o), { size: SIZE, geometry });
+    const twin = await page().evaluate((o) => window.brdfProbe.referenceDominantDirection(o), { size: SIZE, geometry });
     let worst = { loss: 0, dt: 0, where: '' };
     let filamentWorst = 0;
     for (let k = 0; k < twin.length; k++) {

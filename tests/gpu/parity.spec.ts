@@ -5,31 +5,24 @@
  * albedo, metallic 0 / 0.5 / 1; every model. Tolerance: compare.ts. PBR_PARITY_SEED=<n> runs the
  * same checks on inputs no earlier run has seen.
  */
-import { expect, test, type Page } from '@playwright/test';
-import type { ResolvedModel } from '../../src/brdf/index';
+import { expect, test } from '@playwright/test';
 // The reference runs in the page (brdfProbe.referenceTerms); Node imports only the model list.
 import { allModels } from '../../src/brdf/models';
 import { generateInputs, modelLabel, type LabelledInput } from './inputs';
-import { openProbe, WorstTracker } from './compare';
+import { useSerialProbePage, WorstTracker } from './compare';
 
 const SEED = Number(process.env.PBR_PARITY_SEED ?? 20250101);
 const PER_MODEL = 2048;
 
-let page: Page;
-test.describe.configure({ mode: 'serial' });
-test.beforeAll(async ({ browser }) => {
-  page = await browser.newPage();
-  await openProbe(page);
-});
-test.afterAll(async () => page.close());
+const page = useSerialProbePage();
 
 
 allModels().forEach((model, index) => {
   test(`evaluateBrdf parity: ${modelLabel(model)}`, async () => {
     const inputs = generateInputs(SEED * 100 + index, PER_MODEL); // disjoint streams per model and per seed
     const strip = inputs.map(({ material, n, v, l }) => ({ material, n, v, l }));
-    const gpu = await page.evaluate(([i, m]) => window.brdfProbe.evaluateTerms(i, m), [strip, model] as const);
-    const reference = await page.evaluate(([i, m]) => window.brdfProbe.referenceTerms(i, m), [strip, model] as const);
+    const gpu = await page().evaluate(([i, m]) => window.brdfProbe.evaluateTerms(i, m), [strip, model] as const);
+    const reference = await page().evaluate(([i, m]) => window.brdfProbe.referenceTerms(i, m), [strip, model] as const);
     const lobes = new WorstTracker<LabelledInput>();
     const terms = new WorstTracker<LabelledInput>();
     let validMismatch = 0;
@@ -73,8 +66,8 @@ test('evaluateBlinnPhong parity (legacy model, lessons 2 and 8)', async () => {
     v,
     l,
   }));
-  const gpu = await page.evaluate((i) => window.brdfProbe.evaluateTerms(i, {}, 'highp', { shading: 'blinn-phong' }), inputs);
-  const ref = await page.evaluate((i) => window.brdfProbe.referenceBlinnPhong(i), inputs);
+  const gpu = await page().evaluate((i) => window.brdfProbe.evaluateTerms(i, {}, 'highp', { shading: 'blinn-phong' }), inputs);
+  const ref = await page().evaluate((i) => window.brdfProbe.referenceBlinnPhong(i), inputs);
   const worst = new WorstTracker<(typeof inputs)[number]>();
   inputs.forEach((input, k) => {
     for (let c = 0; c < 3; c++) {

@@ -7,13 +7,13 @@
  * the fp32 rounding of a direction built at n.l = 0 leaves it +-1e-8 off the horizon (there only
  * finite and >= 0 is asserted: which side it lands on is the rounding's choice).
  */
-import { expect, test, type Page } from '@playwright/test';
-import type { Material, ResolvedModel, Vec3 } from '../../src/brdf/index';
+import { expect, test } from '@playwright/test';
+import type { Material, Vec3 } from '../../src/brdf/index';
 // The reference runs in the page (brdfProbe.referenceTerms); Node imports only the model list.
 import { allModels } from '../../src/brdf/models';
 import type { ProbeInput } from './probe';
 import { modelLabel } from './inputs';
-import { openProbe } from './compare';
+import { useSerialProbePage } from './compare';
 
 const ROUGHNESS = [0, 1e-4, 0.01, 0.045, 0.089, 0.5, 1];
 const COSINES = [-0.3, 0, 1e-7, 1e-4, 0.5, 1];
@@ -78,13 +78,7 @@ function grid(): GridInput[] {
   return out;
 }
 
-let page: Page;
-test.describe.configure({ mode: 'serial' });
-test.beforeAll(async ({ browser }) => {
-  page = await browser.newPage();
-  await openProbe(page);
-});
-test.afterAll(async () => page.close());
+const page = useSerialProbePage();
 
 
 for (const precision of ['highp', 'mediump'] as const)
@@ -92,8 +86,8 @@ for (const precision of ['highp', 'mediump'] as const)
     test(`stress grid: ${modelLabel(model)} ${precision}`, async () => {
       const inputs = grid();
       const strip = inputs.map(({ material, n, v, l }) => ({ material, n, v, l }));
-      const gpu = await page.evaluate(([i, m, p]) => window.brdfProbe.evaluate(i, m, p), [strip, model, precision] as const);
-      const reference = await page.evaluate(([i, m]) => window.brdfProbe.referenceTerms(i, m), [strip, model] as const);
+      const gpu = await page().evaluate(([i, m, p]) => window.brdfProbe.evaluate(i, m, p), [strip, model, precision] as const);
+      const reference = await page().evaluate(([i, m]) => window.brdfProbe.referenceTerms(i, m), [strip, model] as const);
       const problems: string[] = [];
       inputs.forEach((input, k) => {
         const values = [...gpu[k]!.diffuse, ...gpu[k]!.specular];

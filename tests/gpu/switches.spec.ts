@@ -4,22 +4,16 @@
  * it names. Expected values are built from the TS reference's own terms (evaluateTerms in the
  * page), so this holds the GLSL switches to the same tolerance as the parity tests.
  */
-import { expect, test, type Page } from '@playwright/test';
+import { expect, test } from '@playwright/test';
 import type { Vec3 } from '../../src/brdf/index';
 import { INV_PI, MIN_ROUGHNESS } from '../../src/brdf/constants';
 import { F_Schlick } from '../../src/brdf/F_Schlick';
 import type { ProbeInput, ProbeTerms, ReferenceTerms } from './probe';
 import type { ProbeSwitches } from './probePrograms';
 import { generateInputs } from './inputs';
-import { openProbe, WorstTracker } from './compare';
+import { useSerialProbePage, WorstTracker } from './compare';
 
-let page: Page;
-test.describe.configure({ mode: 'serial' });
-test.beforeAll(async ({ browser }) => {
-  page = await browser.newPage();
-  await openProbe(page);
-});
-test.afterAll(async () => page.close());
+const page = useSerialProbePage();
 
 const map3 = (f: (c: number) => number): Vec3 => [f(0), f(1), f(2)];
 const lambert = (input: ProbeInput, F: Vec3): Vec3 => map3((c) => (1 - F[c]!) * input.material.albedo[c]! * INV_PI * (1 - input.material.metallic));
@@ -43,7 +37,7 @@ const CASES: [string, ProbeSwitches, Expect][] = [
 ];
 
 async function run(inputs: ProbeInput[], switches: ProbeSwitches): Promise<ProbeTerms[]> {
-  return page.evaluate(([i, s]) => window.brdfProbe.evaluateTerms(i, {}, 'highp', s), [inputs, switches] as const);
+  return page().evaluate(([i, s]) => window.brdfProbe.evaluateTerms(i, {}, 'highp', s), [inputs, switches] as const);
 }
 
 const inputs = () => generateInputs(7100, 1024).filter((x) => x.category !== 'near-peak').map(({ material, n, v, l }) => ({ material, n, v, l }));
@@ -52,7 +46,7 @@ for (const [name, switches, expected] of CASES)
   test(name, async () => {
     const xs = inputs();
     const gpu = await run(xs, switches);
-    const ref = await page.evaluate((i) => window.brdfProbe.referenceTerms(i, {}), xs);
+    const ref = await page().evaluate((i) => window.brdfProbe.referenceTerms(i, {}), xs);
     const worst = new WorstTracker<ProbeInput>();
     xs.forEach((input, k) => {
       if (!ref[k]!.valid) return;
@@ -70,7 +64,7 @@ test('mistake linearRoughness: alpha = roughness, i.e. the reference at sqrt(rou
   const xs = inputs();
   const gpu = await run(xs, { mistakes: { linearRoughness: true } });
   const shifted = xs.map((x) => ({ ...x, material: { ...x.material, roughness: Math.sqrt(Math.max(x.material.roughness, MIN_ROUGHNESS)) } }));
-  const ref = await page.evaluate((i) => window.brdfProbe.referenceTerms(i, {}), shifted);
+  const ref = await page().evaluate((i) => window.brdfProbe.referenceTerms(i, {}), shifted);
   const worst = new WorstTracker<ProbeInput>();
   xs.forEach((input, k) => {
     for (let c = 0; c < 3; c++) worst.note('specular', `specular[${c}]`, gpu[k]!.specular[c]!, ref[k]!.specular[c]!, input);
@@ -78,6 +72,6 @@ test('mistake linearRoughness: alpha = roughness, i.e. the reference at sqrt(rou
   const w = worst.worst();
   expect(w.ratio, `${w.what}: gpu ${w.gpu} expected ${w.ref} at ${JSON.stringify(w.item)}`).toBeLessThanOrEqual(1);
   // And it is a different picture: the mistake makes low roughness much rougher.
-  const plain = await page.evaluate((i) => window.brdfProbe.referenceTerms(i, {}), xs);
+  const plain = await page().evaluate((i) => window.brdfProbe.referenceTerms(i, {}), xs);
   expect(xs.some((_, k) => Math.abs(plain[k]!.specular[0] - ref[k]!.specular[0]) > 0.1 * Math.abs(plain[k]!.specular[0]) + 1e-3)).toBe(true);
 });

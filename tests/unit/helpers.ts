@@ -91,13 +91,3 @@ export function integrateHalfVectors(integrand: (h: Vec3) => number, alpha: numb
 export function albedoByHalfVectors(f: (v: Vec3, l: Vec3) => number, v: Vec3, alpha: number, phiSteps = 256): number {
   return directionalReflectance((l) => [f(v, l), 0, 0], N, v, alpha, phiSteps, 24)[0];
 }
-
-/** Integral over the hemisphere of g(l) dω_l for smooth g (Gauss in cos theta, trapezoid in phi). */
-export function integrateHemisphere(g: (l: Vec3) => number, muNodes = 64, phiSteps = 64): number {
-  let sum = 0;
-  for (let k = 0; k < phiSteps; k++) {
-    const phi = (2 * Math.PI * (k + 0.5)) / phiSteps;
-    sum += gaussPanels((mu) => g(dir(mu, phi)), [0, 0.01, 0.1, 0.4, 1], muNodes / 4);
-  }
-  return (sum * 2 * Math.PI) / phiSteps;
-}

@@ -55,7 +55,8 @@ float dominantDirectionMix(float NdotV, float roughness) {
   float aC = -v.x * m.y - mu * m.x;
   float hi = clamp(DOMINANT_DIRECTION_BRACKET * (aC + m.x != 0.0 ? aC / (aC + m.x) : 0.0), 0.0, 1.0);
   // A scan of DOMINANT_DIRECTION_SCAN + 1 values of t, then golden-section search (Kiefer 1953)
-  // on the two intervals around the best (twin of maximiseScanThenGolden).
+  // on the two intervals around the best (twin of maximiseScanThenGolden and goldenSectionMax,
+  // src/brdf/integrate/goldenSection.ts: on a tie the bracket shrinks toward a).
   int best = 0;
   float fBest = -1.0;
   for (int k = 0; k <= DOMINANT_DIRECTION_SCAN; k++) {
@@ -73,18 +74,18 @@ float dominantDirectionMix(float NdotV, float roughness) {
   float f1 = kernelCorrelation(mu, alpha, x1, lobe);
   float f2 = kernelCorrelation(mu, alpha, x2, lobe);
   for (int k = 0; k < DOMINANT_DIRECTION_STEPS; k++) {
-    if (f1 > f2) {
-      b = x2;
-      x2 = x1;
-      f2 = f1;
-      x1 = b - g * (b - a);
-      f1 = kernelCorrelation(mu, alpha, x1, lobe);
-    } else {
+    if (f1 < f2) {
       a = x1;
       x1 = x2;
       f1 = f2;
       x2 = a + g * (b - a);
       f2 = kernelCorrelation(mu, alpha, x2, lobe);
+    } else {
+      b = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = b - g * (b - a);
+      f1 = kernelCorrelation(mu, alpha, x1, lobe);
     }
   }
   return 0.5 * (a + b);

@@ -1,6 +1,6 @@
 // The directional-albedo (energy) table E(n.v, roughness) of the Kulla-Conty compensation and
 // the exact average of its interpolant. Twin of src/brdf/integrate/energy.ts (energyU, energyMu,
-// energyY, lookupEnergy, lookupEnergyLost).
+// energyY, lookupEnergy as lookupEnergyAndLoss, lookupEnergyLost).
 //
 // Texture (src/gl/energyTexture.ts): ENERGY_LUT_SIZE^2 RG32F, texel (i, j) = (E, 1 - E), both
 // from the float64 table, at u_i = i / (N - 1) on the warped n.v axis
@@ -63,10 +63,6 @@ vec2 lookupEnergyAndLoss(highp sampler2D table, float NdotV, float roughness) {
   vec2 top = texelFetch(table, ivec2(i0, j0), 0).xy * tx + texelFetch(table, ivec2(i1, j0), 0).xy * (1.0 - tx);
   vec2 bottom = texelFetch(table, ivec2(i0, j1), 0).xy * tx + texelFetch(table, ivec2(i1, j1), 0).xy * (1.0 - tx);
   return top * (1.0 - ty) + bottom * ty;
-}
-
-float lookupEnergy(highp sampler2D table, float NdotV, float roughness) {
-  return lookupEnergyAndLoss(table, NdotV, roughness).x;
 }
 // #endregion lookupEnergy
 

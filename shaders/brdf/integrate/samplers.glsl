@@ -1,4 +1,16 @@
-// GGX half-vector samplers around n = +z. Twin of src/brdf/integrate/samplers.ts.
+// Samplers of directions around n = +z: cosine-weighted (diffuse lobes) and GGX half vectors.
+// Twin of sampleCosineHemisphere, sampleGGX_NDF and sampleGGX_VNDF in src/brdf/integrate/samplers.ts.
+
+// #region sampleCosineHemisphere
+// Malley's method: a uniform point on the unit disc (polar: r = sqrt(u1), phi = 2 pi u2) lifted
+// to the hemisphere around +z; pdf = cos(theta) / pi (Pharr, Jakob, Humphreys, "Physically Based
+// Rendering", 4th ed., sec. A.5.3).
+vec3 sampleCosineHemisphere(vec2 u) {
+  float r = sqrt(u.x);
+  float phi = 2.0 * PI * u.y;
+  return vec3(r * cos(phi), r * sin(phi), sqrt(max(0.0, 1.0 - u.x)));
+}
+// #endregion sampleCosineHemisphere
 
 // #region sampleGGX_NDF
 // Walter et al. 2007, "Microfacet Models for Refraction through Rough Surfaces", eq. 35-36:

@@ -1,9 +1,10 @@
 import type { Model } from '../models';
 import type { Vec3 } from '../vec3';
 import { dot } from '../vec3';
-import { DOMINANT_DIRECTION_BRACKET, DOMINANT_DIRECTION_MIN_VIEW_ANGLE, DOMINANT_DIRECTION_ORDER, DOMINANT_DIRECTION_SCAN, DOMINANT_DIRECTION_STEPS, GOLDEN_SECTION, TABLE_MIN_NDOTV } from '../constants';
+import { DOMINANT_DIRECTION_BRACKET, DOMINANT_DIRECTION_MIN_VIEW_ANGLE, DOMINANT_DIRECTION_ORDER, DOMINANT_DIRECTION_SCAN, DOMINANT_DIRECTION_STEPS, TABLE_MIN_NDOTV } from '../constants';
 import { D_GGX } from '../D_GGX';
 import { alphaFromRoughness, clippedRulePoints } from './splitSum';
+import { goldenSectionMax } from './goldenSection';
 
 /**
  * Where the split sum should read its prefiltered map. The prefilter convolves the environment
@@ -93,29 +94,4 @@ export function maximiseScanThenGolden(f: (x: number) => number, hi: number): nu
     if (fk > fBest) [best, fBest] = [k, fk];
   }
   return goldenSectionMax(f, (hi * Math.max(0, best - 1)) / n, (hi * Math.min(n, best + 1)) / n, DOMINANT_DIRECTION_STEPS);
-}
-
-/** The maximiser of a unimodal f on [a, b] by golden-section search (Kiefer 1953), `steps` shrinks. */
-export function goldenSectionMax(f: (x: number) => number, a: number, b: number, steps: number): number {
-  const g = GOLDEN_SECTION;
-  let x1 = b - g * (b - a);
-  let x2 = a + g * (b - a);
-  let f1 = f(x1);
-  let f2 = f(x2);
-  for (let k = 0; k < steps; k++) {
-    if (f1 > f2) {
-      b = x2;
-      x2 = x1;
-      f2 = f1;
-      x1 = b - g * (b - a);
-      f1 = f(x1);
-    } else {
-      a = x1;
-      x1 = x2;
-      f1 = f2;
-      x2 = a + g * (b - a);
-      f2 = f(x2);
-    }
-  }
-  return (a + b) / 2;
 }

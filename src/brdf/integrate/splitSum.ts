@@ -244,7 +244,8 @@ export function tableRoughness(j: number, size: number): number {
 
 /**
  * A size x size split-sum table, (scale, bias) interleaved, row j = roughness, column i = n.v,
- * generated at node positions (edges exact). Sample it with `sampleTable`.
+ * generated at node positions (edges exact). Read it bilinearly between the nodes, as dfgLookup
+ * (shaders/ibl/splitSum.glsl) does.
  */
 export function splitSumTable(size: number, options: SplitSumTableOptions = {}): Float64Array {
   const { samples = 1024, strategy = 'quadrature', model } = options;

@@ -13,7 +13,9 @@ import type { GeometryModel } from '../../brdf/index';
 import { buildShader, type BuiltShader } from '../shaderLoader';
 import { makeVariant, variantDefines } from '../variants';
 import { glslFloat, glslInt } from '../glslConstants';
-import { TONE_MAPPINGS } from '../programs';
+import { TONE_MAPPING_DEFINES } from '../programs';
+import { PCG_DEFINES } from '../furnace-estimator';
+import { hexToSrgb } from '../../state/color';
 import {
   CUBE_SUPERSAMPLE, DIFFUSE_FRESNEL_TABLE_SIZE, ENV_CUBE_SIZE, FIS_LOD_BIAS, HEAT_RAMP_HEX, LUMA_B, LUMA_G, LUMA_R,
   PREFILTER_MAX_LOD, SH_K00, SH_K1, SH_K2, SH_K20, SH_K22,
@@ -43,15 +45,15 @@ export function displayModeId(mode: DisplayMode): number {
 }
 
 export function rampColours(): THREE.Vector3[] {
-  return HEAT_RAMP_HEX.map((hex) => {
-    const n = parseInt(hex.slice(1), 16);
-    return new THREE.Vector3(((n >> 16) & 255) / 255, ((n >> 8) & 255) / 255, (n & 255) / 255);
-  });
+  return HEAT_RAMP_HEX.map((hex) => new THREE.Vector3(...hexToSrgb(hex)));
 }
 
-/** The constants every IBL shader gets (src/gl/ibl/constants.ts), and the tone-mapping ids. */
+/**
+ * The constants every IBL shader gets (src/gl/ibl/constants.ts), the tone-mapping ids and the
+ * PCG hash's constants (src/gl/furnace-estimator.ts, for shaders/brdf/integrate/random.glsl).
+ */
 export function iblDefines(): Record<string, string> {
-  const defines: Record<string, string> = {
+  return {
     IBL_ENV_CUBE_SIZE: glslFloat(ENV_CUBE_SIZE),
     IBL_PREFILTER_MAX_LOD: glslFloat(PREFILTER_MAX_LOD),
     IBL_FIS_LOD_BIAS: glslFloat(FIS_LOD_BIAS),
@@ -65,9 +67,9 @@ export function iblDefines(): Record<string, string> {
     SH_K2: glslFloat(SH_K2),
     SH_K20: glslFloat(SH_K20),
     SH_K22: glslFloat(SH_K22),
+    ...TONE_MAPPING_DEFINES,
+    ...PCG_DEFINES,
   };
-  TONE_MAPPINGS.forEach((name, id) => (defines[`TONE_MAPPING_${name.toUpperCase()}`] = String(id)));
-  return defines;
 }
 
 function displayDefines(): Record<string, string> {
@@ -161,11 +163,6 @@ export function iblMaterial(program: IblProgram, geometry: GeometryModel): THREE
     cache.set(key, material);
   }
   return material;
-}
-
-/** Programs built so far on this page (a page without <pbr-ibl> has none). */
-export function iblProgramCount(): number {
-  return cache.size;
 }
 
 // ---- the fullscreen pass -------------------------------------------------------------------

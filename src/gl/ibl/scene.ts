@@ -10,7 +10,6 @@ import type { Vec3 } from '../../brdf/index';
 import { CAMERA_DISTANCE, FOV_DEG, directionFromAngles, raySphere, type SurfaceHit } from '../materialView';
 
 export type IblScene = 'sphere' | 'floor';
-export const IBL_SCENES: readonly IblScene[] = ['sphere', 'floor'];
 
 /**
  * Half the side of the floor square (y = 0): large enough that its far edge is within a pixel

@@ -14,11 +14,3 @@ export function syncRead(renderer: THREE.WebGLRenderer, target: THREE.WebGLRende
   const cubeFace = (target as THREE.WebGLCubeRenderTarget).isWebGLCubeRenderTarget ? (face ?? 0) : undefined;
   renderer.readRenderTargetPixels(target, 0, 0, 1, 1, half ? scratchHalf : scratch, cubeFace);
 }
-
-/** performance.now() around `work` plus the read-back that synchronises it. */
-export function timed(renderer: THREE.WebGLRenderer, target: THREE.WebGLRenderTarget, work: () => void, face?: number): number {
-  const t0 = performance.now();
-  work();
-  syncRead(renderer, target, face);
-  return performance.now() - t0;
-}
