@@ -18,6 +18,9 @@ export default defineConfig(({ command }) => ({
   // Built pages reference their assets relatively (../assets/...), so the site works from any path.
   base: command === 'build' ? './' : '/',
   plugins: [lessonsPlugin()],
+  // Lit's production build in dev too: its development build warns in the console ("Lit is in
+  // dev mode"), and every widget's console output is part of what the tests check.
+  resolve: { conditions: ['module', 'browser', 'production'] },
   server: { host: '127.0.0.1' },
   cacheDir: port ? `node_modules/.vite/port-${port}` : 'node_modules/.vite',
   // Lesson pages are virtual HTML the dependency scanner cannot crawl: name their entries, so a

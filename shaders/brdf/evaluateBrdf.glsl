@@ -6,7 +6,7 @@
 //   diffuse = (1 - F)(1 - metallic) albedo / pi (Lambert) or (1 - metallic) albedo Fd_Burley,
 //   zero when n.v <= 0, n.l <= 0 or |v + l|^2 <= HALF_VECTOR_MIN_LENGTH_SQ.
 //
-// Variant defines (src/gl/variants.ts): BRDF_GEOMETRY, BRDF_FRESNEL, BRDF_DIFFUSE,
+// Variant defines (src/gl/material/variants.ts): BRDF_GEOMETRY, BRDF_FRESNEL, BRDF_DIFFUSE,
 // BRDF_MULTI_SCATTER choose the model. The lesson switches default to the reference:
 // BRDF_TERM_* = 0 replaces a term by its neutral factor (D, G, F -> 1 (F also leaves the diffuse
 // weight 1 - F); diffuse, specular -> 0), MISTAKE_* re-create common bugs. With every switch at
@@ -23,11 +23,11 @@
 #include "brdf/integrate/splitSum.glsl"
 
 #ifndef BRDF_TERM_D
-#error "variant defines missing: build with variantDefines() (src/gl/variants.ts)"
+#error "variant defines missing: build with variantDefines() (src/gl/material/variants.ts)"
 #endif
 
 #if BRDF_MULTI_SCATTER
-// The energy table of BRDF_GEOMETRY (src/gl/energyTexture.ts); set by programs.ts / the probe.
+// The energy table of BRDF_GEOMETRY (src/gl/material/energyTexture.ts); set by programs.ts / the probe.
 uniform highp sampler2D uEnergyTable;
 #endif
 

@@ -5,7 +5,7 @@
 #include "brdf/V_SmithGGXCorrelated.glsl"
 
 #ifndef BRDF_GEOMETRY
-#error "BRDF_GEOMETRY is not defined: build with variantDefines() (src/gl/variants.ts)"
+#error "BRDF_GEOMETRY is not defined: build with variantDefines() (src/gl/material/variants.ts)"
 #endif
 
 // #region G_byModel

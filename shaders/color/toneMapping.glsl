@@ -1,5 +1,5 @@
 // Display transforms applied by the material shaders, in this order: exposure, tone mapping,
-// sRGB encoding. Ids TONE_MAPPING_* are written by src/gl/programs.ts (uToneMapping is a uniform,
+// sRGB encoding. Ids TONE_MAPPING_* are written by src/gl/material/programs.ts (uToneMapping is a uniform,
 // so switching the curve never compiles a program).
 
 // #region toneMapping

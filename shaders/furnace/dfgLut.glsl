@@ -1,4 +1,4 @@
-// Addressing of the split-sum DFG LUT of src/gl/dfgLut.ts (shaders/ibl/dfgLut.frag): texel
+// Addressing of the split-sum DFG LUT of src/gl/lut/dfgLut.ts (shaders/ibl/dfgLut.frag): texel
 // (i, j) holds (scale, bias) at n.v = i / (N - 1), roughness = j / (N - 1), so the coordinate
 // u (N - 1) / N + 0.5 / N puts 0 and 1 on the centres of the edge texels and a bilinear fetch
 // returns the table's nodes exactly there (three.js uses the same remap for its LTC tables).

@@ -7,9 +7,9 @@
 // - image: L_out as display sRGB (IEC 61966-2-1 via encodeSRGB), no exposure or tone mapping,
 //   so the environment (radiance 1) is white and a sphere that reflects everything vanishes;
 // - heat map: |1 - Y| with Y the Rec. 709 luminance of L_out, on a log scale from 10^uLogRange.x
-//   to 10^uLogRange.y, through the colour stops of src/gl/furnace-heatmap.ts (sRGB, so no
+//   to 10^uLogRange.y, through the colour stops of src/gl/furnace/heatmap.ts (sRGB, so no
 //   encoding). Outside the spheres L_out = 1, the darkest colour.
-// Layout (src/gl/furnace-layout.ts), device pixels, GL origin bottom-left: the panel's top-left
+// Layout (src/gl/furnace/layout.ts), device pixels, GL origin bottom-left: the panel's top-left
 // corner at uPanelTopLeft, cells uCellPx wide, uPitch apart (the gaps and label strips between
 // them are left to the clear colour).
 #include "color/toneMapping.glsl"

@@ -1,12 +1,12 @@
 // The furnace's fast path: what a real-time renderer computes for the same spheres in a uniform
 // environment L_env = uRadiance, from tables instead of integrals.
 // - Specular, single scattering: the split sum (Karis 2013, "Real Shading in Unreal Engine 4",
-//   eq. 8): F0 scale + bias, (scale, bias) from the GPU-generated DFG LUT (src/gl/dfgLut.ts).
+//   eq. 8): F0 scale + bias, (scale, bias) from the GPU-generated DFG LUT (src/gl/lut/dfgLut.ts).
 //   The prefiltered environment of a uniform furnace is uRadiance itself.
 // - Specular, multiple scattering (BRDF_MULTI_SCATTER): the Kulla-Conty lobe integrates with the
 //   cosine to F_ms (1 - E(v)) exactly (Kulla and Conty 2017, "Revisiting Physically Based Shading
 //   at Imageworks"), with E and E_avg from the same energy table as evaluateBrdf
-//   (src/gl/energyTexture.ts) and F_ms from shaders/brdf/multiScatter.glsl.
+//   (src/gl/material/energyTexture.ts) and F_ms from shaders/brdf/multiScatter.glsl.
 // - Diffuse: c_diff (1 - E_spec) times the irradiance / pi, E_spec = F0 scale + bias (Filament,
 //   shaders/src/light_indirect.fs, evaluateIBL: Fd = diffuseColor * irradiance * (1 - E)).
 // Truth and fast path share only the BRDF's definition: the LUT comes from GGX sampling of the

@@ -3,9 +3,9 @@
 // image, so at the highest y of the target). Each sphere is seen by an orthographic camera
 // looking down -z: at the pixel centre the normal is n = (x, y, sqrt(1 - x^2 - y^2)) and the view
 // direction v = +z for every pixel, so n.v = n.z covers (0, 1] over the sphere. Twin of
-// spherePixelNormal / cellOfPixel in src/gl/furnace-layout.ts (the readout recomputes each pixel's
+// spherePixelNormal / cellOfPixel in src/gl/furnace/layout.ts (the readout recomputes each pixel's
 // n.v there). `cell` is odd (the centre pixel has n.v = 1); FURNACE_SPHERE_MARGIN (a define from
-// src/gl/furnace-layout.ts) is the environment's border between the sphere and the cell edge.
+// src/gl/furnace/layout.ts) is the environment's border between the sphere and the cell edge.
 
 // #region furnacePixel
 struct FurnacePixel {

@@ -41,7 +41,7 @@ uniform float uMetallic[FURNACE_MAX_ROWS];
 uniform int uRows;
 uniform int uColumns;
 #if FURNACE_MULTI_SCATTER
-uniform highp sampler2D uEnergyTable; // src/gl/energyTexture.ts, as evaluateBrdf.glsl reads it
+uniform highp sampler2D uEnergyTable; // src/gl/material/energyTexture.ts, as evaluateBrdf.glsl reads it
 #endif
 uniform int uCell;                 // pixels per cell side (odd)
 

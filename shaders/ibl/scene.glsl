@@ -1,5 +1,5 @@
 // The analytic scenes of <pbr-ibl>, traced per pixel so that the split sum and the ground truth
-// shade exactly the same points: the unit sphere at the origin (src/gl/materialView.ts), or a
+// shade exactly the same points: the unit sphere at the origin (src/gl/material/view.ts), or a
 // square floor y = 0 of half-size uFloorHalfSize seen at a grazing angle. The camera is a
 // pinhole: vertical field of view 2 atan(uTanHalfFov), square pixels, the ray through the centre
 // of the fragment (what three.js's projection of the same camera rasterises).

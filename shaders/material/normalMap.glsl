@@ -1,5 +1,5 @@
 // A procedural normal map (no texture to load) and the tangent frame to apply it, for the
-// normal-mapping lesson. NORMAL_MAP (src/gl/variants.ts) selects none, the correct tangent-space
+// normal-mapping lesson. NORMAL_MAP (src/gl/material/variants.ts) selects none, the correct tangent-space
 // mapping, or the classic mistake of using the tangent-space normal as a world-space normal.
 
 // #region bumpNormal

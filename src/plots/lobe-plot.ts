@@ -20,7 +20,7 @@ import {
   type LobeSample,
 } from './lobe';
 import type { CsvTable } from './csv';
-import { toHexColor } from './color';
+import { toHexColor } from '../color/luminance';
 
 export const RAD_TO_DEG = 180 / Math.PI;
 export const DEG_TO_RAD = Math.PI / 180;

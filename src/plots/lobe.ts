@@ -24,7 +24,7 @@ import {
 } from '../brdf';
 import { MIN_ROUGHNESS, alphaFromRoughness, goldenSectionMax } from '../brdf';
 import { cross, dot, normalize, scale } from '../brdf/vec3';
-import { luminance } from './color';
+import { luminance } from '../color/luminance';
 
 /** 'fr-cos': f_r cos(theta_l), the reflected radiance per unit irradiance; 'fr': f_r alone. */
 export type LobeQuantity = 'fr-cos' | 'fr';

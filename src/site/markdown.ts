@@ -11,7 +11,7 @@ import katexPlugin from '@vscode/markdown-it-katex';
 import katex, { type KatexOptions, type TrustContext } from 'katex';
 import { LINKABLE_TERMS } from '../state/material.ts';
 import { CodeImportError, readCodeImport } from './codeImport.ts';
-import { escapeHtml } from './template.ts';
+import { escapeHtml } from '../format.ts';
 
 export class LessonError extends Error {
   override name = 'LessonError';

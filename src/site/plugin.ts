@@ -11,7 +11,8 @@
 import path from 'node:path';
 import type { Plugin, ResolvedConfig, ViteDevServer } from 'vite';
 import { listLessons, publishedLessons, renderLesson, type LessonMeta } from './lessons.ts';
-import { escapeHtml, renderLessonList } from './template.ts';
+import { escapeHtml } from '../format.ts';
+import { renderLessonList } from './template.ts';
 
 export interface LessonsPluginOptions {
   /** Lessons folder, relative to the Vite root. Default 'lessons'. */

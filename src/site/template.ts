@@ -3,6 +3,7 @@
  * relative, so the built site works under any base path.
  */
 import type { LessonMeta } from './lessons.ts';
+import { escapeHtml } from '../format.ts';
 
 export interface NavLink {
   href: string;
@@ -25,9 +26,6 @@ export function lessonUrl(slug: string): string {
   return `lessons/${slug}.html`;
 }
 
-export function escapeHtml(s: string): string {
-  return s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
-}
 
 function navLink(kind: 'prev' | 'next', link: NavLink | null): string {
   if (!link) return `<span class="nav-${kind} nav-empty"></span>`;

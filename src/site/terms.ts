@@ -7,7 +7,7 @@
  * D, G, F ...") that do the same on focus and hover, and toggle on press.
  */
 import { LINKABLE_TERMS, TERM_NAMES, type LinkableTerm } from '../state/material';
-import type { PbrMaterial } from '../widgets/pbr-material';
+import type { PbrMaterial } from '../widgets/material/element';
 
 const isTerm = (t: string | undefined): t is LinkableTerm => !!t && (LINKABLE_TERMS as readonly string[]).includes(t);
 

@@ -53,7 +53,18 @@ export interface ColorParam extends ParamBase<string> {
   readonly type: 'color';
 }
 
-export type ParamSpec = NumberParam | BooleanParam | EnumParam | ColorParam;
+/**
+ * A short list of numbers (the furnace's roughness and metallic rows), written as an attribute
+ * like "0.25 0.5 1" (spaces or commas) or as an array. Each element is checked as `element`
+ * would be; more than `maxCount` elements keeps the first `maxCount`.
+ */
+export interface ListParam extends ParamBase<readonly number[]> {
+  readonly type: 'list';
+  readonly element: NumberParam;
+  readonly maxCount: number;
+}
+
+export type ParamSpec = NumberParam | BooleanParam | EnumParam | ColorParam | ListParam;
 
 export type Schema = Readonly<Record<string, ParamSpec>>;
 
@@ -65,14 +76,16 @@ type ValueOf<P extends ParamSpec> = P extends NumberParam
       ? T
       : P extends ColorParam
         ? string
-        : never;
+        : P extends ListParam
+          ? number[]
+          : never;
 
 /** The value object a schema describes: `{ roughness: number, geometry: 'schlick-ggx' | ... }`. */
 export type Values<S extends Schema> = { -readonly [K in keyof S]: ValueOf<S[K]> };
 
 export function defaults<S extends Schema>(schema: S): Values<S> {
   const out: Record<string, unknown> = {};
-  for (const [key, spec] of Object.entries(schema)) out[key] = spec.default;
+  for (const [key, spec] of Object.entries(schema)) out[key] = spec.type === 'list' ? [...spec.default] : spec.default;
   return out as Values<S>;
 }
 
@@ -105,6 +118,8 @@ export function formatValue(spec: ParamSpec, value: unknown): string {
     }
     case 'color':
       return `${String(value)} (sRGB)`;
+    case 'list':
+      return Array.isArray(value) ? value.join(' ') : String(value);
   }
 }
 
@@ -167,6 +182,39 @@ function checkColor(spec: ColorParam, raw: unknown, previous: string): Checked<s
 }
 
 /**
+ * A list input: a string of numbers separated by spaces or commas, or an array. Each element is
+ * clamped like a single value; a list longer than maxCount keeps its first maxCount; an empty
+ * list or one with an unreadable element is refused (the previous list stays).
+ */
+function checkList(spec: ListParam, raw: unknown, previous: readonly number[]): Checked<number[]> {
+  const kept = previous.join(' ');
+  const tokens = Array.isArray(raw) ? raw : typeof raw === 'string' ? raw.split(/[\s,]+/).filter(Boolean) : null;
+  if (!tokens || tokens.length === 0)
+    return { ok: false, message: `${spec.attribute}=${show(raw ?? '')} is not a list of numbers like "0.25 0.5 1"; kept "${kept}".` };
+  const values: number[] = [];
+  const notes: string[] = [];
+  for (const token of tokens) {
+    const r = checkNumber(spec.element, token, spec.element.default);
+    if (!r.ok) return { ok: false, message: `${spec.attribute}: ${show(token)} is not a number; kept "${kept}".` };
+    if (r.message) notes.push(`${token} clamped to ${r.value}`);
+    values.push(r.value);
+  }
+  let message = notes.length ? `${spec.attribute}: outside [${spec.element.min}, ${spec.element.max}]: ${notes.join(', ')}.` : undefined;
+  if (values.length > spec.maxCount) {
+    const extra = `${spec.attribute}: at most ${spec.maxCount} values; kept the first ${spec.maxCount}.`;
+    message = message ? `${message} ${extra}` : extra;
+    values.length = spec.maxCount;
+  }
+  return message ? { ok: true, value: values, message } : { ok: true, value: values };
+}
+
+/** Equal stored values: the same number, string or flag, or lists with the same elements. */
+export function sameValue(a: unknown, b: unknown): boolean {
+  if (Array.isArray(a) && Array.isArray(b)) return a.length === b.length && a.every((x, i) => Object.is(x, b[i]));
+  return Object.is(a, b);
+}
+
+/**
  * Check one input (an attribute string, a property value, a control value) against its spec.
  * `previous` is what stays if the input is refused (it is named in the message).
  */
@@ -180,6 +228,8 @@ export function check<P extends ParamSpec>(spec: P, raw: unknown, previous: Valu
       return checkEnum(spec, raw, previous as string) as Checked<ValueOf<P>>;
     case 'color':
       return checkColor(spec, raw, previous as string) as Checked<ValueOf<P>>;
+    case 'list':
+      return checkList(spec, raw, previous as number[]) as Checked<ValueOf<P>>;
   }
 }
 
@@ -226,7 +276,7 @@ export class ParamStore<S extends Schema> {
     const result = check(spec, raw, previous as never);
     this.setMessage(name, result.message);
     if (!result.ok) return false;
-    if (Object.is(result.value, previous)) return false;
+    if (sameValue(result.value, previous)) return false;
     this.values[name] = result.value as Values<S>[K];
     for (const l of this.listeners) l({ name, value: result.value, source });
     return true;

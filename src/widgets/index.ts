@@ -2,11 +2,11 @@
  * Registers every PBR Lab custom element. Import this once per page (the lesson and index
  * entries do); each module defines its element only if it is not defined yet.
  */
-import './pbr-material';
+import './material/element';
 import './pbr-lobe';
 import './pbr-energy';
 import './pbr-furnace';
 import './pbr-ibl';
 
-export { PbrMaterial } from './pbr-material';
-export type { MaterialReadout, PickDetail } from './pbr-material';
+export { PbrMaterial } from './material/element';
+export type { MaterialReadout, PickDetail } from './material/element';

@@ -12,7 +12,7 @@
  */
 import type { GeometryModel } from '../brdf';
 import { ParamStore, attributeToName, type ChangeSource } from '../state/schema';
-import { ENERGY_SCHEMA, type EnergyValues } from '../plots/params';
+import { ENERGY_SCHEMA, type EnergyValues } from '../state/lobe';
 import {
   albedoCurve, averageCurveAsync, energyHeadline, energyKeys, nearestNode, ENERGY_GEOMETRIES,
   type EnergyCurveKey, type EnergyHeadline, type EnergyPoint,

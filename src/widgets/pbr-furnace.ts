@@ -6,7 +6,7 @@
  * stops), and the fast path, split-sum LUT plus energy compensation. A sphere that reflects all
  * the light it receives reads 1 and vanishes into the background.
  *
- * Attributes (each also a property; see src/gl/furnace-params.ts):
+ * Attributes (each also a property; see src/state/furnace.ts):
  *   roughness="0.05 0.25 0.5 0.75 1"  up to 8 values in [0, 1] (the columns)
  *   metallic="1"                      up to 4 values in [0, 1] (the rows)
  *   albedo="#ffffff"  geometry="schlick-ggx|smith-separable|smith-height-correlated"
@@ -25,17 +25,18 @@
 import * as THREE from 'three';
 import type { WebGLRenderer } from 'three';
 import type { GeometryModel, Vec3 } from '../brdf/index';
-import { getPageRenderer, type ClientHandle, type RenderClient } from '../gl/renderer';
-import { FurnaceView, type FurnaceViewMode } from '../gl/furnace';
+import { getPageRenderer, type ClientHandle, type RenderClient } from '../gl/core/renderer';
+import { FurnaceView, type FurnaceViewMode } from '../gl/furnace/view';
 import {
   canvasLayout, cellRect, cellSize, chooseArrangement, spherePixels, sphereStats, sphereValues,
   type Arrangement, type CanvasLayout, type EnergyStats, type TargetSize, spherePixelNormal, sphereRadius,
   luminanceAt, texelOffset,
-} from '../gl/furnace-layout';
-import { FURNACE_LISTS, FURNACE_SCHEMA, checkList, type FurnaceScalarName, type FurnaceScalars, type ListSpec } from '../gl/furnace-params';
-import { heatGradientCss, heatTicks } from '../gl/furnace-heatmap';
-import { BACKGROUND } from '../gl/materialView';
-import { hexToLinear } from '../state/color';
+} from '../gl/furnace/layout';
+import { FURNACE_SCHEMA, type FurnaceScalarName, type FurnaceScalars } from '../state/furnace';
+import { check } from '../state/schema';
+import { heatGradientCss, heatTicks } from '../gl/furnace/heatmap';
+import { BACKGROUND } from '../gl/material/view';
+import { hexToLinear } from '../color/srgb';
 import { ParamStore, attributeToName, formatValue, type ChangeSource } from '../state/schema';
 import { renderMessageBox, schemaControl, unknownAttributes, type Control } from './controls';
 
@@ -90,8 +91,8 @@ export class PbrFurnace extends HTMLElement implements RenderClient {
   readonly canvas: HTMLCanvasElement;
   private readonly store = new ParamStore(FURNACE_SCHEMA);
   private readonly lists: Record<ListName, number[]> = {
-    roughness: [...FURNACE_LISTS.roughness.default],
-    metallic: [...FURNACE_LISTS.metallic.default],
+    roughness: [...FURNACE_SCHEMA.roughness.default],
+    metallic: [...FURNACE_SCHEMA.metallic.default],
   };
   private readonly listMessages = new Map<ListName, string>();
   private attributeMessage: string | null = null;
@@ -269,7 +270,7 @@ export class PbrFurnace extends HTMLElement implements RenderClient {
     if (attr === 'roughness' || attr === 'metallic') {
       if (value === null) {
         this.listMessages.delete(attr);
-        this.setList(attr, [...FURNACE_LISTS[attr].default], 'attribute');
+        this.setList(attr, [...FURNACE_SCHEMA[attr].default], 'attribute');
       } else {
         this.setList(attr, value, 'attribute');
       }
@@ -337,8 +338,7 @@ export class PbrFurnace extends HTMLElement implements RenderClient {
   // ---- state --------------------------------------------------------------------------------
 
   private setList(name: ListName, raw: unknown, source: ChangeSource): void {
-    const spec: ListSpec = FURNACE_LISTS[name];
-    const result = checkList(spec, raw, this.lists[name]);
+    const result = check(FURNACE_SCHEMA[name], raw, this.lists[name]);
     const had = this.listMessages.get(name);
     if (result.message) {
       if (result.message !== had) console.warn(`[pbr] ${result.message}`);

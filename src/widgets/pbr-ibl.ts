@@ -13,7 +13,7 @@
  * The error table holds RMSE and max over the surface, and the precomputation time, per method;
  * `readout.modes` has the same numbers. Clicking a comparison view picks a pixel.
  *
- * Every parameter of IBL_SCHEMA (src/gl/ibl/params.ts) is an attribute (kebab-case) and a
+ * Every parameter of IBL_SCHEMA (src/state/ibl.ts) is an attribute (kebab-case) and a
  * property (camelCase); bad input is clamped or refused with a visible message. `compact` shows
  * the split view and the numbers only; `label` names the widget.
  *
@@ -22,17 +22,17 @@
  */
 import type { WebGLRenderer } from 'three';
 import { alphaFromRoughness, dominantDirectionMix, splitSum, type Vec3 } from '../brdf/index';
-import { getPageRenderer, type ClientHandle, type RenderClient } from '../gl/renderer';
+import { getPageRenderer, type ClientHandle, type RenderClient } from '../gl/core/renderer';
 import {
   COMPARE_SIZE, ENV_CUBE_SIZE, PREFILTER_LEVELS, PREFILTER_MAX_LOD, heatRampCss, levelRoughness, prefilterSamplesAt, roughnessToLod,
 } from '../gl/ibl/constants';
 import { shIrradiance } from '../gl/ibl/sh9';
 import { environmentInfo } from '../gl/ibl/environmentList';
-import { IBL_CONTROL_GROUPS, IBL_GROUP_LABELS, IBL_SCHEMA, SAMPLE_PARAMS, type IblParamName, type IblParams } from '../gl/ibl/params';
+import { IBL_CONTROL_GROUPS, IBL_GROUP_LABELS, IBL_SCHEMA, SAMPLE_PARAMS, type IblParamName, type IblParams } from '../state/ibl';
 import type { ModeError } from '../gl/ibl/comparison';
 import type { ChangeScope, EngineStatus, IblEngine } from '../gl/ibl/engine';
 import { ParamStore, attributeToName, type ChangeSource } from '../state/schema';
-import { BACKGROUND } from '../gl/materialView';
+import { BACKGROUND } from '../gl/material/view';
 import { renderMessageBox, schemaControl, unknownAttributes, type Control } from './controls';
 
 type EngineModule = typeof import('../gl/ibl/engine');

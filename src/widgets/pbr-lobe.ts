@@ -18,18 +18,18 @@
  * A user change fires `change` (detail: the readout). `readout` holds the plotted numbers.
  */
 import { resolveModel, type Material } from '../brdf';
-import { hexToLinear } from '../state/color';
+import { hexToLinear } from '../color/srgb';
 import { ParamStore, attributeToName, type ChangeSource } from '../state/schema';
-import { LOBE_SCHEMA, MAX_VIEW_ANGLE_DEG, formatCompare, parseCompare, type CompareSpec, type LobeValues } from '../plots/params';
+import { LOBE_SCHEMA, MAX_VIEW_ANGLE_DEG, formatCompare, parseCompare, type CompareSpec, type LobeValues } from '../state/lobe';
 import { frameOfPick, lobeModel, type LobeModel } from '../plots/lobe';
 import { buildLobePlot, describeModel, lobeCsv, lobeReadout, DEG_TO_RAD, RAD_TO_DEG, type LobeInput, type LobePlot, type LobeReadout } from '../plots/lobe-plot';
 import { LOBE_FRAME, angleTicks, gridArcPath, polarPoint, radialAxis, radialPath, type RadialAxis } from '../plots/polar';
-import { toHexColor } from '../plots/color';
+import { toHexColor } from '../color/luminance';
 import { toCsv } from '../plots/csv';
-import type { PickDetail } from './pbr-material';
+import type { PickDetail } from './material/element';
 import type { WebGLRenderer } from 'three';
-import { getPageRenderer, type ClientHandle, type RenderClient } from '../gl/renderer';
-import { Lobe3dScene } from '../gl/lobe3dView';
+import { getPageRenderer, type ClientHandle, type RenderClient } from '../gl/core/renderer';
+import { Lobe3dScene } from '../gl/lobe3d/scene';
 import { buildLobeMesh, signedIncidenceAngle, type LobeMesh } from '../plots/lobe3d';
 import {
   PLOT_STYLES, downloadText, fieldset, renderMessages, schemaControl, setAttrs, sig, signed, svgEl, svgPoint, svgText,

@@ -11,16 +11,16 @@
 import * as THREE from 'three';
 import type { GeometryModel } from '../../src/brdf/index';
 import { splitSumQuadrature, tableNdotV, tableRoughness } from '../../src/brdf/index';
-import { installShaderErrorReporting } from '../../src/gl/programs';
+import { installShaderErrorReporting } from '../../src/gl/material/programs';
 import { buildDfgLut, getLut, type LutStrategy } from '../../src/gl/ibl/lut';
-import { DFG_LUT_DEFAULT_SIZE, DFG_LUT_SAMPLES, DFG_LUT_STRATEGY } from '../../src/gl/dfgLut';
+import { DFG_LUT_DEFAULT_SIZE, DFG_LUT_SAMPLES, DFG_LUT_STRATEGY } from '../../src/gl/lut/dfgLut';
 import { loadEnvironment, type EnvironmentId } from '../../src/gl/ibl/environments';
 import { EnvironmentGpu, levelRoughness, type PrefilterSettings } from '../../src/gl/ibl/pipeline';
 import { PREFILTER_LEVELS } from '../../src/gl/ibl/constants';
 import { drawPass, iblMaterial } from '../../src/gl/ibl/programs';
 import { syncRead } from '../../src/gl/ibl/timing';
 import { IblComparison, type IblSettings } from '../../src/gl/ibl/comparison';
-import { hexToLinear } from '../../src/state/color';
+import { hexToLinear } from '../../src/color/srgb';
 
 const renderer = new THREE.WebGLRenderer({ canvas: document.createElement('canvas'), antialias: false });
 installShaderErrorReporting(renderer);
@@ -232,7 +232,7 @@ async function sphere(o: { environment: EnvironmentId; albedo: string; metallic:
   return state;
 }
 
-/** The site's LUT as src/gl/dfgLut.ts makes it (its size, evaluations and strategy), with the dominant-direction fit. */
+/** The site's LUT as src/gl/lut/dfgLut.ts makes it (its size, evaluations and strategy), with the dominant-direction fit. */
 function siteLut() {
   const o = { geometry: 'smith-height-correlated' as const, size: DFG_LUT_DEFAULT_SIZE, samples: DFG_LUT_SAMPLES, strategy: DFG_LUT_STRATEGY, dominantDirection: true };
   return { ...lut(o), size: o.size, samples: o.samples, strategy: o.strategy };

@@ -92,14 +92,14 @@ test.describe('white metal', () => {
     const rough = r.spheres[4]!;
     expect(rough.truth.max - rough.truth.centre).toBeGreaterThan(0.2);
 
-    // GPU ground truth = its TS twin (src/gl/furnace-estimator.ts) at the same points, pixel by
+    // GPU ground truth = its TS twin (src/gl/furnace/estimator.ts) at the same points, pixel by
     // pixel. They differ by SwiftShader's sin/cos (~2e-4 in each direction, correlated over the
     // samples: a few 1e-4 in the mean) and by samples that lie within that error of the horizon,
     // which one side counts and the other not (each worth at most 1 / N, here 1e-3): so most
     // pixels must agree to 5e-4 and every pixel to 5e-4 + 2 / N.
     const twin = await page.evaluate(async () => {
-      const est = await import('/src/gl/furnace-estimator.ts' as string);
-      const lay = await import('/src/gl/furnace-layout.ts' as string);
+      const est = await import('/src/gl/furnace/estimator.ts' as string);
+      const lay = await import('/src/gl/furnace/layout.ts' as string);
       const el = document.querySelector<PbrFurnace>('#furnace')!;
       const R = el.readout;
       const list = lay.spherePixels(R.cell) as { x: number; y: number; n: [number, number, number] }[];

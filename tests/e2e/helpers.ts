@@ -1,7 +1,7 @@
 /** Shared helpers for the e2e specs: console capture, renderer stats, canvas pixels, contexts. */
 import { expect, type Page } from '@playwright/test';
 import { createRequire } from 'node:module';
-import type { RendererStats } from '../../src/gl/renderer';
+import type { RendererStats } from '../../src/gl/core/renderer';
 
 export interface ConsoleLog {
   errors: string[];
@@ -55,7 +55,7 @@ export async function contextCounts(page: Page): Promise<{ webgl: number; twod: 
   return page.evaluate(() => (window as unknown as { __ctx: { webgl: number; twod: number; lost: number } }).__ctx);
 }
 
-/** The page renderer's counters (window.__pbrRenderer.stats), as src/gl/renderer.ts defines them. */
+/** The page renderer's counters (window.__pbrRenderer.stats), as src/gl/core/renderer.ts defines them. */
 export type Stats = RendererStats;
 
 /** Wait until the page's renderer exists and has drawn everything in view that was dirty. */
@@ -86,7 +86,7 @@ export async function canvasPixels(page: Page, widgetSelector: string): Promise<
     if (!canvas) throw new Error(`no canvas in ${sel}`);
     const ctx = canvas.getContext('2d')!;
     const { data, width, height } = ctx.getImageData(0, 0, canvas.width, canvas.height);
-    // The widget background, #1c1e22 (src/gl/materialView.ts BACKGROUND).
+    // The widget background, #1c1e22 (src/gl/material/view.ts BACKGROUND).
     const bg = [0x1c, 0x1e, 0x22];
     let differ = 0;
     let hash = 2166136261;
@@ -99,7 +99,7 @@ export async function canvasPixels(page: Page, widgetSelector: string): Promise<
 }
 
 /**
- * A lit sphere covers about pi * 0.85^2 / 4 = 57% of its square canvas (src/gl/materialView.ts:
+ * A lit sphere covers about pi * 0.85^2 / 4 = 57% of its square canvas (src/gl/material/view.ts:
  * the camera frames the sphere at 85% of the view); its unlit side is near black, which also
  * differs from the background. 25% is far below that and far above an empty canvas (0%).
  */

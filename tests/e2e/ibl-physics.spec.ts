@@ -31,7 +31,7 @@ for (const roughness of [0.1, 0.5, 1]) {
     expect(values.length).toBeGreaterThan(3 * 10_000); // the sphere covers ~13 900 of 160^2 pixels
     // 0.005 (the issue's bar): in a uniform white environment prefiltered = 1 and E(n) = pi
     // exactly, so what is left is the LUT's scale + bias (256 evaluations of the horizon-clipped
-    // VNDF rule per texel, src/gl/dfgLut.ts DFG_LUT_SAMPLES / DFG_LUT_STRATEGY: about 1e-3 from the
+    // VNDF rule per texel, src/gl/lut/dfgLut.ts DFG_LUT_SAMPLES / DFG_LUT_STRATEGY: about 1e-3 from the
     // quadrature, measured at 128^2 by npm run bench; tests/gpu/lut.spec.ts holds it to 2e-3 on
     // 32^2) against the energy table's E(v) that the compensation adds back.
     const worst = Math.max(...values.map((v) => Math.abs(v - 1)));
@@ -84,7 +84,7 @@ for (const material of [
       const brdf = (await load('/src/brdf/index.ts')) as typeof import('../../src/brdf/index');
       const env = (await load('/src/gl/ibl/environments.ts')) as typeof import('../../src/gl/ibl/environments');
       const scene = (await load('/src/gl/ibl/scene.ts')) as typeof import('../../src/gl/ibl/scene');
-      const color = (await load('/src/state/color.ts')) as typeof import('../../src/state/color');
+      const color = (await load('/src/color/srgb.ts')) as typeof import('../../src/color/srgb');
       const l = env.brightTexelDirection();
       const out: { k: number; rgb: number[] }[] = [];
       for (let y = 8; y < size; y += 16)
@@ -154,7 +154,7 @@ test('the DFG LUT the split sum reads agrees with the TS quadrature (splitSum) t
       }
     return max;
   });
-  // 2e-3: the issue's bar; src/gl/dfgLut.ts renders 256 evaluations of the horizon-clipped VNDF
+  // 2e-3: the issue's bar; src/gl/lut/dfgLut.ts renders 256 evaluations of the horizon-clipped VNDF
   // rule per texel (DFG_LUT_SAMPLES / DFG_LUT_STRATEGY), about 1e-3 from the quadrature measured
   // at 128^2 by npm run bench, and tests/gpu/lut.spec.ts holds it to 2e-3 over a whole 32^2 table.
   expect(worst).toBeLessThanOrEqual(2e-3);

@@ -7,7 +7,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { readFile } from 'node:fs/promises';
 import { evaluateBrdf, resolveModel, type Material, type Model, type Vec3 } from '../../src/brdf/index.ts';
-import { hexToLinear } from '../../src/state/color.ts';
+import { hexToLinear } from '../../src/color/srgb.ts';
 import { parseCsv } from '../../src/plots/csv.ts';
 import type { PbrLobe } from '../../src/widgets/pbr-lobe.ts';
 import { captureConsole, seriousAxeViolations } from './helpers';
@@ -368,7 +368,7 @@ test('follow-pick shows the lobe of a picked point', async ({ page }) => {
 test('picking a pixel on a <pbr-material> of the page shows that point\'s lobe', async ({ page }) => {
   await page.goto(PAGE);
   await page.evaluate(async () => {
-    const url = '/src/widgets/pbr-material.ts';
+    const url = '/src/widgets/material/element.ts';
     await import(/* @vite-ignore */ url);
     const m = document.createElement('pbr-material');
     m.id = 'mat';

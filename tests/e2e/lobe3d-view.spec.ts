@@ -88,7 +88,7 @@ test('the peak the 3D view reports is the 2D readout peak (within one 2° grid s
 test('one WebGL context with a <pbr-material>; zero draws idle; redraws only for what it shows', async ({ page }) => {
   await countContexts(page);
   await open(page, 'both');
-  await page.addScriptTag({ type: 'module', content: "import '/src/widgets/pbr-material.ts';" });
+  await page.addScriptTag({ type: 'module', content: "import '/src/widgets/material/element.ts';" });
   await page.waitForFunction(() => customElements.get('pbr-material') !== undefined);
   await page.evaluate(() => {
     const m = document.createElement('pbr-material');

@@ -3,7 +3,7 @@
  * that point (the same numbers as the TS reference), bad attributes give a visible message and
  * a warning and the widget keeps rendering, keyboard and `change` events work.
  */
-import type { PbrMaterial } from '../../src/widgets/pbr-material.ts';
+import type { PbrMaterial } from '../../src/widgets/material/element.ts';
 import { expect, test, type Page } from '@playwright/test';
 import type { BrdfTerms, Material, Model, Vec3 } from '../../src/brdf/index.ts';
 import { canvasPixels, captureConsole, expectRendered, waitIdle } from './helpers';
@@ -20,7 +20,7 @@ const lightDir = (azDeg: number, elDeg: number): Vec3 =>
 async function reference(page: Page, m: { albedoHex: string; metallic: number; roughness: number }, n: Vec3, v: Vec3, l: Vec3, model: Model): Promise<BrdfTerms | null> {
   return page.evaluate(async ([m, n, v, l, model]) => {
     const brdf = await import('/src/brdf/index.ts' as string) as typeof import('../../src/brdf/index.ts');
-    const color = await import('/src/state/color.ts' as string) as typeof import('../../src/state/color.ts');
+    const color = await import('/src/color/srgb.ts' as string) as typeof import('../../src/color/srgb.ts');
     const material: Material = { albedo: color.hexToLinear(m.albedoHex), metallic: m.metallic, roughness: m.roughness };
     return JSON.parse(JSON.stringify(brdf.evaluateTerms(material, n, v, l, model)));
   }, [m, n, v, l, model] as const);

@@ -3,7 +3,7 @@
  * draws while idle, a slider redraws only its widget), out-of-view widgets skipped, device
  * pixel ratio and resize followed, a lost context restored without a reload.
  */
-import type { PbrMaterial } from '../../src/widgets/pbr-material.ts';
+import type { PbrMaterial } from '../../src/widgets/material/element.ts';
 import { expect, test } from '@playwright/test';
 import { canvasPixels, captureConsole, contextCounts, countContexts, expectRendered, stats, waitIdle } from './helpers';
 

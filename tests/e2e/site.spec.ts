@@ -53,13 +53,13 @@ test.describe('markdown', () => {
 
 test.describe('code imports', () => {
   test('<<< imports a region of a real file, verbatim, without its markers', () => {
-    const html = render('<<< src/state/color.ts#srgbToLinear\n');
-    const file = readFileSync(path.join(ROOT, 'src/state/color.ts'), 'utf8');
+    const html = render('<<< src/color/srgb.ts#srgbToLinear\n');
+    const file = readFileSync(path.join(ROOT, 'src/color/srgb.ts'), 'utf8');
     const inner = file.split('// #region srgbToLinear\n')[1]!.split('// #endregion srgbToLinear')[0]!.trimEnd();
     const escaped = inner.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
     expect(html).toContain(escaped);
     expect(html).not.toContain('#region');
-    expect(html).toContain('From <code>src/state/color.ts</code> (region <code>srgbToLinear</code>)');
+    expect(html).toContain('From <code>src/color/srgb.ts</code> (region <code>srgbToLinear</code>)');
   });
 
   test('regions: nested markers dropped, common indent removed, missing ends reported', () => {
@@ -72,7 +72,7 @@ test.describe('code imports', () => {
 
   test('a missing file or region fails with the lesson line (front matter counted)', () => {
     expect(() => render('Intro.\n\n<<< shaders/nope.glsl\n')).toThrow('lessons/99-test.md:7: imported file shaders/nope.glsl does not exist');
-    expect(() => render('<<< src/state/color.ts#nope\n')).toThrow(/lessons\/99-test\.md:5: src\/state\/color\.ts: no "\/\/ #region nope"/);
+    expect(() => render('<<< src/color/srgb.ts#nope\n')).toThrow(/lessons\/99-test\.md:5: src\/state\/color\.ts: no "\/\/ #region nope"/);
     expect(() => render('<<< ../outside.txt\n')).toThrow(/outside the repository/);
   });
 });

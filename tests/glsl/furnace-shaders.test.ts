@@ -6,7 +6,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import { GEOMETRY_MODELS } from '../../src/brdf/index';
-import { buildFurnaceShaders } from '../../src/gl/furnace';
+import { buildFurnaceShaders } from '../../src/gl/furnace/view';
 import { compileAll, report } from './glslang';
 
 describe('furnace shaders compile (glslangValidator, GLSL ES 3.00)', () => {

@@ -7,12 +7,12 @@
  */
 import { describe, expect, it } from 'vitest';
 import { allModels, GEOMETRY_MODELS } from '../../src/brdf/index';
-import type { ShaderFileSet } from '../../src/gl/shaderLoader';
-import { buildShader } from '../../src/gl/shaderLoader';
-import { buildMaterialShaders } from '../../src/gl/programs';
+import type { ShaderFileSet } from '../../src/gl/core/shaderLoader';
+import { buildShader } from '../../src/gl/core/shaderLoader';
+import { buildMaterialShaders } from '../../src/gl/material/programs';
 import { coveredVariants, DIMENSIONS, pairwiseRows } from './variantCoverage';
 import { buildDfgLutShaders, buildProbeShaders } from '../gpu/probePrograms';
-import { DFG_LUT_STRATEGIES } from '../../src/gl/dfgLutDefines';
+import { DFG_LUT_STRATEGIES } from '../../src/gl/lut/defines';
 import { type Checked, compileAll, report } from './glslang';
 
 describe('glslangValidator: every shader variant compiles as GLSL ES 3.00', () => {

@@ -8,8 +8,8 @@ import { spawnSync } from 'node:child_process';
 import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import type { BuiltShader, ShaderFileSet } from '../../src/gl/shaderLoader';
-import { SHADER_FILES, translateShaderLog } from '../../src/gl/shaderLoader';
+import type { BuiltShader, ShaderFileSet } from '../../src/gl/core/shaderLoader';
+import { SHADER_FILES, translateShaderLog } from '../../src/gl/core/shaderLoader';
 
 export const GLSLANG = process.env.GLSLANG_VALIDATOR ?? 'glslangValidator';
 

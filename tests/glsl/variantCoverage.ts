@@ -6,8 +6,8 @@
  * every other field at least once). Preprocessor branches in these shaders interact at most in
  * pairs (a debug view with a term switch, a mistake with a model), which pairwise covers.
  */
-import type { MaterialVariant } from '../../src/gl/variants';
-import { DEBUG_VIEWS, NORMAL_MAP_MODES, PRECISIONS, SHADINGS, SURFACES, makeVariant, variantKey } from '../../src/gl/variants';
+import type { MaterialVariant } from '../../src/gl/material/variants';
+import { DEBUG_VIEWS, NORMAL_MAP_MODES, PRECISIONS, SHADINGS, SURFACES, makeVariant, variantKey } from '../../src/gl/material/variants';
 import { DIFFUSE_MODELS, FRESNEL_MODELS, GEOMETRY_MODELS } from '../../src/brdf/index';
 
 type Setter = (v: MaterialVariant, value: unknown) => void;

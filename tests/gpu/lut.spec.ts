@@ -14,7 +14,7 @@ import { GEOMETRY_MODELS } from '../../src/brdf/models';
 import { alphaFromRoughness, tableNdotV, tableRoughness } from '../../src/brdf/integrate/splitSum';
 import type { LutResult } from './probe';
 import { useSerialProbePage } from './compare';
-import { DFG_LUT_STRATEGIES, type DfgLutStrategy } from '../../src/gl/dfgLutDefines';
+import { DFG_LUT_STRATEGIES, type DfgLutStrategy } from '../../src/gl/lut/defines';
 import { DOMINANT_DIRECTION_MIN_VIEW_ANGLE } from '../../src/brdf/constants';
 import { kernelCorrelation, trueLobePoints } from '../../src/brdf/integrate/dominantDirection';
 

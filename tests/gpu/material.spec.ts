@@ -1,5 +1,5 @@
 /**
- * Screenshot goldens of the site's material program (three.js + src/gl/programs.ts) at fixed
+ * Screenshot goldens of the site's material program (three.js + src/gl/material/programs.ts) at fixed
  * parameters (tests/gpu/material.ts SCENE_UNIFORMS): every model, every single-term debug view,
  * Blinn-Phong, mediump, each lesson mistake, the plane surface.
  *
@@ -15,7 +15,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import type { ResolvedModel } from '../../src/brdf/index';
 import { allModels } from '../../src/brdf/models';
-import type { MaterialVariant } from '../../src/gl/variants';
+import type { MaterialVariant } from '../../src/gl/material/variants';
 import { freezeDevClient } from './compare';
 
 const WIDTH = 480;

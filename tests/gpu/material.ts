@@ -1,5 +1,5 @@
 /**
- * The site's material program (src/gl/programs.ts: getMaterialProgram + setMaterialUniforms,
+ * The site's material program (src/gl/material/programs.ts: getMaterialProgram + setMaterialUniforms,
  * shaders/material.vert + material.frag) on a sphere or plane through THREE.WebGLRenderer, for
  * the screenshot goldens in tests/gpu/material.spec.ts.
  *
@@ -8,10 +8,10 @@
  *   materialPage.pixels() -> RGBA bytes of the canvas, bottom row first, base64
  */
 import * as THREE from 'three';
-import type { MaterialUniforms } from '../../src/gl/programs';
-import { cachedMaterialCount, getMaterialProgram, installShaderErrorReporting, setMaterialUniforms } from '../../src/gl/programs';
-import type { MaterialVariant } from '../../src/gl/variants';
-import { makeVariant } from '../../src/gl/variants';
+import type { MaterialUniforms } from '../../src/gl/material/programs';
+import { cachedMaterialCount, getMaterialProgram, installShaderErrorReporting, setMaterialUniforms } from '../../src/gl/material/programs';
+import type { MaterialVariant } from '../../src/gl/material/variants';
+import { makeVariant } from '../../src/gl/material/variants';
 
 const LIGHTS: MaterialUniforms['lights'] = [
   { direction: [-1, 1, 1.4], color: [1, 1, 1], intensity: Math.PI },

@@ -19,10 +19,10 @@
 import * as THREE from 'three';
 import type { GeometryModel, Material, Model, SamplingStrategy, Vec3 } from '../../src/brdf/index';
 import { dominantDirectionMix, evaluateBlinnPhong, evaluateTerms, resolveModel, splitSum, splitSumMonteCarlo, tableNdotV, tableRoughness } from '../../src/brdf/index';
-import { createEnergyTexture } from '../../src/gl/energyTexture';
-import { linkProgram } from '../../src/gl/shaderLoader';
-import { buildMaterialShaders, installShaderErrorReporting } from '../../src/gl/programs';
-import { makeVariant, type VariantPrecision } from '../../src/gl/variants';
+import { createEnergyTexture } from '../../src/gl/material/energyTexture';
+import { linkProgram } from '../../src/gl/core/shaderLoader';
+import { buildMaterialShaders, installShaderErrorReporting } from '../../src/gl/material/programs';
+import { makeVariant, type VariantPrecision } from '../../src/gl/material/variants';
 import { buildDfgLutShaders, buildProbeShaders, type DfgLutOptions, type ProbeProgramSources, type ProbeSwitches } from './probePrograms';
 
 export interface ProbeInput {

@@ -3,11 +3,11 @@
  * the glslangValidator check (tests/glsl), so both compile exactly the same sources.
  */
 import type { Model, GeometryModel } from '../../src/brdf/index';
-import type { BuiltShader } from '../../src/gl/shaderLoader';
-import { buildShader } from '../../src/gl/shaderLoader';
-import { dfgLutDefines, type DfgLutStrategy } from '../../src/gl/dfgLutDefines';
-import type { MaterialVariant, VariantPrecision } from '../../src/gl/variants';
-import { makeVariant, variantBuildOptions, variantFromModel, variantKey } from '../../src/gl/variants';
+import type { BuiltShader } from '../../src/gl/core/shaderLoader';
+import { buildShader } from '../../src/gl/core/shaderLoader';
+import { dfgLutDefines, type DfgLutStrategy } from '../../src/gl/lut/defines';
+import type { MaterialVariant, VariantPrecision } from '../../src/gl/material/variants';
+import { makeVariant, variantBuildOptions, variantFromModel, variantKey } from '../../src/gl/material/variants';
 
 /** Lesson switches a probe may turn (everything else of the variant is the model's). */
 export interface ProbeSwitches {

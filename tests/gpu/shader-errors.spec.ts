@@ -1,7 +1,7 @@
 /**
  * A GLSL compile error in the browser names the original shader file and line, through both
- * paths the project compiles with: raw WebGL2 (src/gl/shaderLoader.ts compileShader, used by the
- * probe and LUT programs) and three.js (src/gl/programs.ts installShaderErrorReporting, used by
+ * paths the project compiles with: raw WebGL2 (src/gl/core/shaderLoader.ts compileShader, used by the
+ * probe and LUT programs) and three.js (src/gl/material/programs.ts installShaderErrorReporting, used by
  * the site's materials, where three.js prepends its own lines). The errors are injected through
  * variant defines, so the shader files stay valid.
  */

@@ -1,5 +1,5 @@
 /**
- * The furnace's ground-truth estimator (src/gl/furnace-estimator.ts, the TS twin of
+ * The furnace's ground-truth estimator (src/gl/furnace/estimator.ts, the TS twin of
  * shaders/furnace/truth.frag) against the quadrature reference of src/brdf: the point set is
  * stratified as claimed, the frame is orthonormal, and at the widget's default sample count the
  * estimate of a white metal is the model's directional albedo at every n.v the sphere shows,
@@ -8,13 +8,13 @@
 import { describe, expect, it } from 'vitest';
 import type { Model, Vec3 } from '../../src/brdf/index';
 import { DIELECTRIC_F0, directionalAlbedo, mulberry32, splitSum } from '../../src/brdf/index';
-import { estimatePixel, furnacePoint, furnaceScrambleKeys, orthonormalBasis } from '../../src/gl/furnace-estimator';
-import { cellSize, centrePixel, spherePixels, type SpherePixel } from '../../src/gl/furnace-layout';
-import { FURNACE_LISTS, FURNACE_SCHEMA } from '../../src/gl/furnace-params';
+import { estimatePixel, furnacePoint, furnaceScrambleKeys, orthonormalBasis } from '../../src/gl/furnace/estimator';
+import { cellSize, centrePixel, spherePixels, type SpherePixel } from '../../src/gl/furnace/layout';
+import { FURNACE_SCHEMA } from '../../src/state/furnace';
 
 const SAMPLES = FURNACE_SCHEMA.samples.default;
 const CELL = cellSize(FURNACE_SCHEMA.resolution.default);
-const ROUGHNESS = FURNACE_LISTS.roughness.default;
+const ROUGHNESS = FURNACE_SCHEMA.roughness.default;
 const COLUMNS = ROUGHNESS.length;
 
 /** About 45 pixels spread over the sphere, plus its centre and the pixel of smallest n.v. */

@@ -1,15 +1,16 @@
 /**
  * The furnace's pixel geometry, readout statistics, canvas layout, attribute lists and heat-map
- * scale (src/gl/furnace-layout.ts, furnace-params.ts, furnace-heatmap.ts): the numbers the
+ * scale (src/gl/furnace/layout.ts, src/state/furnace.ts, src/gl/furnace/heatmap.ts): the numbers the
  * readout reports are taken from the pixels they claim, and bad lists are clamped or refused.
  */
 import { describe, expect, it } from 'vitest';
 import {
   FURNACE_SPHERE_MARGIN, canvasLayout, cellRect, cellSize, centrePixel, chooseArrangement, MIN_SIDE_BY_SIDE_CELL_PX,
   sphereRadius, spherePixels, sphereStats, sphereValues, targetSize, texelOffset,
-} from '../../src/gl/furnace-layout';
-import { FURNACE_LISTS, checkList } from '../../src/gl/furnace-params';
-import { HEAT_STOPS, heatColour, heatPosition, heatTicks } from '../../src/gl/furnace-heatmap';
+} from '../../src/gl/furnace/layout';
+import { FURNACE_SCHEMA } from '../../src/state/furnace';
+import { check } from '../../src/state/schema';
+import { HEAT_STOPS, heatColour, heatPosition, heatTicks } from '../../src/gl/furnace/heatmap';
 
 describe('sphere pixels', () => {
   it('cells are odd, so the centre pixel sits on the sphere centre with n.v = 1', () => {
@@ -90,24 +91,24 @@ describe('canvas layout', () => {
 });
 
 describe('attribute lists', () => {
-  const R = FURNACE_LISTS.roughness;
+  const R = FURNACE_SCHEMA.roughness;
   it('reads spaces and commas; the default is the issue row 0.05 .. 1', () => {
     expect(R.default).toEqual([0.05, 0.25, 0.5, 0.75, 1]);
-    expect(checkList(R, '0.1, 0.2  0.3', [])).toEqual({ ok: true, value: [0.1, 0.2, 0.3] });
+    expect(check(R, '0.1, 0.2  0.3', [])).toEqual({ ok: true, value: [0.1, 0.2, 0.3] });
   });
   it('clamps out-of-range values and says which', () => {
-    const r = checkList(R, '-0.5 0.5 2', [0.3]);
+    const r = check(R, '-0.5 0.5 2', [0.3]);
     expect(r.ok && r.value).toEqual([0, 0.5, 1]);
     expect(r.message).toMatch(/-0\.5 clamped to 0, 2 clamped to 1/);
   });
   it('refuses an unreadable list and keeps the previous one', () => {
-    const r = checkList(R, '0.5 rough', [0.3, 0.6]);
+    const r = check(R, '0.5 rough', [0.3, 0.6]);
     expect(r.ok).toBe(false);
     expect(r.message).toMatch(/"rough" is not a number; kept "0.3 0.6"/);
-    expect(checkList(R, '   ', [0.3]).ok).toBe(false);
+    expect(check(R, '   ', [0.3]).ok).toBe(false);
   });
   it('keeps at most maxCount values', () => {
-    const r = checkList(FURNACE_LISTS.metallic, '0 0.2 0.4 0.6 0.8 1', [1]);
+    const r = check(FURNACE_SCHEMA.metallic, '0 0.2 0.4 0.6 0.8 1', [1]);
     expect(r.ok && r.value).toEqual([0, 0.2, 0.4, 0.6]);
     expect(r.message).toMatch(/at most 4 values/);
   });

@@ -14,7 +14,7 @@ import {
   buildSamplingTables, equirectDirection, equirectUv, luminance, radianceAt, radiantSum, texelSolidAngle, type EquirectImage,
 } from '../../src/gl/ibl/equirect';
 import { irradianceCoefficients, projectSH9, shIrradiance } from '../../src/gl/ibl/sh9';
-import { directionFromAngles } from '../../src/gl/materialView';
+import { directionFromAngles } from '../../src/gl/material/view';
 
 const W = 512;
 const H = 256;

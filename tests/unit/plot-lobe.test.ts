@@ -13,7 +13,7 @@ import {
   type LobeParams,
 } from '../../src/plots/lobe';
 import { buildLobePlot, lobeReadout } from '../../src/plots/lobe-plot';
-import { luminance } from '../../src/plots/color';
+import { luminance } from '../../src/color/luminance';
 
 const DEG = Math.PI / 180;
 const gold: Material = { albedo: [1, 0.78, 0.34], metallic: 1, roughness: 0.4 };

@@ -1,8 +1,8 @@
 import { describe, expect, test } from 'vitest';
-import { formatCompare, parseCompare, LOBE_SCHEMA, ENERGY_SCHEMA } from '../../src/plots/params';
+import { formatCompare, parseCompare, LOBE_SCHEMA, ENERGY_SCHEMA } from '../../src/state/lobe';
 import { ParamStore } from '../../src/state/schema';
-import { hexToLinear } from '../../src/state/color';
-import { toHexColor } from '../../src/plots/color';
+import { hexToLinear } from '../../src/color/srgb';
+import { toHexColor } from '../../src/color/luminance';
 
 describe('lobe and energy parameters (src/state schema)', () => {
   test('out-of-range view angles are clamped below 90 deg, where n.v = 0', () => {

@@ -1,11 +1,11 @@
 import * as THREE from 'three';
 import { describe, expect, it } from 'vitest';
 import { ENERGY_LUT_SIZE, energyTable } from '../../src/brdf/index';
-import { energyTextureData, getEnergyTexture } from '../../src/gl/energyTexture';
-import type { MaterialUniforms } from '../../src/gl/programs';
-import { DEFAULT_MATERIAL_UNIFORMS, MAX_LIGHTS, buildMaterialShaders, cachedMaterialCount, getMaterialProgram, setMaterialUniforms } from '../../src/gl/programs';
-import { GLSL_VERSION_LINE } from '../../src/gl/shaderLoader';
-import { makeVariant } from '../../src/gl/variants';
+import { energyTextureData, getEnergyTexture } from '../../src/gl/material/energyTexture';
+import type { MaterialUniforms } from '../../src/gl/material/programs';
+import { DEFAULT_MATERIAL_UNIFORMS, MAX_LIGHTS, buildMaterialShaders, cachedMaterialCount, getMaterialProgram, setMaterialUniforms } from '../../src/gl/material/programs';
+import { GLSL_VERSION_LINE } from '../../src/gl/core/shaderLoader';
+import { makeVariant } from '../../src/gl/material/variants';
 
 describe('getMaterialProgram', () => {
   it('shares one material between equal variants and builds one per distinct variant', () => {

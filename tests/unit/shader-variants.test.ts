@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { DEFAULT_MODEL, allModels } from '../../src/brdf/index';
-import { SHADER_FILES } from '../../src/gl/shaderLoader';
-import type { MaterialVariant } from '../../src/gl/variants';
+import { SHADER_FILES } from '../../src/gl/core/shaderLoader';
+import type { MaterialVariant } from '../../src/gl/material/variants';
 import {
   DEFAULT_VARIANT,
   VARIANT_VOCABULARY_DEFINES,
@@ -13,7 +13,7 @@ import {
   variantFromModel,
   variantKey,
   variantModel,
-} from '../../src/gl/variants';
+} from '../../src/gl/material/variants';
 import { DIMENSIONS, coveredVariants } from '../glsl/variantCoverage';
 
 describe('DEFAULT_VARIANT', () => {

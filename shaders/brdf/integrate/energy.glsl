@@ -2,7 +2,7 @@
 // the exact average of its interpolant. Twin of src/brdf/integrate/energy.ts (energyU, energyMu,
 // energyY, lookupEnergy as lookupEnergyAndLoss, lookupEnergyLost).
 //
-// Texture (src/gl/energyTexture.ts): ENERGY_LUT_SIZE^2 RG32F, texel (i, j) = (E, 1 - E), both
+// Texture (src/gl/material/energyTexture.ts): ENERGY_LUT_SIZE^2 RG32F, texel (i, j) = (E, 1 - E), both
 // from the float64 table, at u_i = i / (N - 1) on the warped n.v axis
 // u = mu (1 + w) / (mu + w), w = ENERGY_U_WARP alpha, and roughness row j (energyRowRoughness).
 // The loss 1 - E is stored, not recomputed: at low roughness it is 1e-8 .. 1e-4, below what an

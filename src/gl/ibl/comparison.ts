@@ -11,7 +11,7 @@
 import * as THREE from 'three';
 import type { GeometryModel, Vec3 } from '../../brdf/index';
 import { energyTable, lookupEnergyLost } from '../../brdf/index';
-import { getEnergyTexture } from '../energyTexture';
+import { getEnergyTexture } from '../material/energyTexture';
 import { COMPARE_SIZE } from './constants';
 import { diffuseFresnelTexture } from './diffuseFresnel';
 import type { EnvironmentId } from './environments';

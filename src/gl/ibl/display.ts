@@ -5,8 +5,8 @@
  */
 import * as THREE from 'three';
 import type { Vec3 } from '../../brdf/index';
-import { BACKGROUND } from '../materialView';
-import { TONE_MAPPINGS, type ToneMapping } from '../programs';
+import { BACKGROUND } from '../material/view';
+import { TONE_MAPPINGS, type ToneMapping } from '../material/programs';
 import { displayModeId, drawPass, iblMaterial, type DisplayMode } from './programs';
 import { setSceneUniforms, type IblScene } from './scene';
 

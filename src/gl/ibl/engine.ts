@@ -7,15 +7,15 @@
  */
 import type * as THREE from 'three';
 import type { Vec3 } from '../../brdf/index';
-import { hexToLinear } from '../../state/color';
+import { hexToLinear } from '../../color/srgb';
 import { IblComparison, type ComparisonState, type IblSettings } from './comparison';
 import { environmentInfo, loadEnvironment, type EnvironmentId } from './environments';
 import type { EquirectImage } from './equirect';
 import { getLut, type DfgLut } from './lut';
-import type { IblParams } from './params';
+import type { IblParams } from '../../state/ibl';
 import { environmentGpu, resetEnvironments, type EnvironmentGpu } from './pipeline';
 import { resetLuts } from './lut';
-import { readDfgLut } from '../dfgLut';
+import { readDfgLut } from '../lut/dfgLut';
 
 /** Work per frame before the page gets control back (precomputation stages, ground-truth passes). */
 export const FRAME_WORK_MS = 60;

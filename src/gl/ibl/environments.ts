@@ -13,8 +13,8 @@
 import * as THREE from 'three';
 import { EXRLoader } from 'three/examples/jsm/loaders/EXRLoader.js';
 import type { Vec3 } from '../../brdf/index';
-import { directionFromAngles } from '../materialView';
-import { FURNACE_RADIANCE } from '../furnace-estimator';
+import { directionFromAngles } from '../material/view';
+import { FURNACE_RADIANCE } from '../furnace/estimator';
 import { ANALYTIC_ENV_HEIGHT, ANALYTIC_ENV_WIDTH } from './constants';
 import { texelDirection, texelOf, texelSolidAngle, type EquirectImage } from './equirect';
 
@@ -61,7 +61,7 @@ export function decodeExr(buffer: ArrayBuffer): EquirectImage {
 
 // ---- analytic environments ---------------------------------------------------------------
 
-/** Radiance of the furnace: 1 in every channel, every direction (src/gl/furnace-estimator.ts). */
+/** Radiance of the furnace: 1 in every channel, every direction (src/gl/furnace/estimator.ts). */
 export { FURNACE_RADIANCE };
 
 /** The sun of 'sun-sky': where it is, how big, how bright. */

@@ -1,6 +1,6 @@
 /**
  * The DFG LUT (scale, bias) of the split sum. The widget uses the page's one LUT per geometry
- * model, src/gl/dfgLut.ts's getDfgLut (shared with every other widget); the texture holds node
+ * model, src/gl/lut/dfgLut.ts's getDfgLut (shared with every other widget); the texture holds node
  * values at n.v = i / (N - 1), roughness = j / (N - 1), sampled with dfgLookup (splitSum.glsl).
  *
  * `buildDfgLut` renders the same shader, shaders/ibl/dfgLut.frag, at any size, sample count and
@@ -8,11 +8,11 @@
  */
 import * as THREE from 'three';
 import type { GeometryModel } from '../../brdf/index';
-import { buildShader } from '../shaderLoader';
-import { dfgLutDefines, type DfgLutStrategy } from '../dfgLutDefines';
+import { buildShader } from '../core/shaderLoader';
+import { dfgLutDefines, type DfgLutStrategy } from '../lut/defines';
 import { drawPass } from './programs';
 import { syncRead } from './timing';
-import { DFG_LUT_DEFAULT_SIZE, getDfgLut } from '../dfgLut';
+import { DFG_LUT_DEFAULT_SIZE, getDfgLut } from '../lut/dfgLut';
 
 
 export type LutStrategy = DfgLutStrategy;
@@ -31,7 +31,7 @@ export interface DfgLut {
   size: number;
   /** Milliseconds to generate it (synchronised by a read-back); NaN when the peer module made it. */
   ms: number;
-  /** Who made it: 'src/gl/dfgLut.ts' or 'src/gl/ibl/lut.ts'. */
+  /** Who made it: 'src/gl/lut/dfgLut.ts' or 'src/gl/ibl/lut.ts'. */
   source: string;
   /** The generating options, where known. */
   options: DfgLutOptions | null;
@@ -73,7 +73,7 @@ export function buildDfgLut(renderer: THREE.WebGLRenderer, o: DfgLutOptions): { 
 const luts = new Map<GeometryModel, DfgLut>();
 
 /**
- * The page's LUT for a geometry model: src/gl/dfgLut.ts's, at its default size, so every widget
+ * The page's LUT for a geometry model: src/gl/lut/dfgLut.ts's, at its default size, so every widget
  * on the page (<pbr-furnace> included) shares one. Generated on first use; its time is measured
  * here only when this call is the one that generates it (NaN otherwise).
  */
@@ -84,7 +84,7 @@ export function getLut(renderer: THREE.WebGLRenderer, geometry: GeometryModel): 
     const texture = getDfgLut(renderer, geometry);
     const target = (texture as THREE.Texture & { renderTarget?: THREE.WebGLRenderTarget }).renderTarget;
     if (target) syncRead(renderer, target);
-    lut = { texture, size: DFG_LUT_DEFAULT_SIZE, ms: target ? performance.now() - t0 : Number.NaN, source: 'src/gl/dfgLut.ts', options: null };
+    lut = { texture, size: DFG_LUT_DEFAULT_SIZE, ms: target ? performance.now() - t0 : Number.NaN, source: 'src/gl/lut/dfgLut.ts', options: null };
     luts.set(geometry, lut);
   }
   return lut;

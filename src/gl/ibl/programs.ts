@@ -10,12 +10,12 @@
  */
 import * as THREE from 'three';
 import type { GeometryModel } from '../../brdf/index';
-import { buildShader, type BuiltShader } from '../shaderLoader';
-import { makeVariant, variantDefines } from '../variants';
-import { glslFloat, glslInt } from '../glslConstants';
-import { TONE_MAPPING_DEFINES } from '../programs';
-import { PCG_DEFINES } from '../furnace-estimator';
-import { hexToSrgb } from '../../state/color';
+import { buildShader, type BuiltShader } from '../core/shaderLoader';
+import { makeVariant, variantDefines } from '../material/variants';
+import { glslFloat, glslInt } from '../core/glslConstants';
+import { TONE_MAPPING_DEFINES } from '../material/programs';
+import { PCG_DEFINES } from '../furnace/estimator';
+import { hexToSrgb } from '../../color/srgb';
 import {
   CUBE_SUPERSAMPLE, DIFFUSE_FRESNEL_TABLE_SIZE, ENV_CUBE_SIZE, FIS_LOD_BIAS, HEAT_RAMP_HEX, LUMA_B, LUMA_G, LUMA_R,
   PREFILTER_MAX_LOD, SH_K00, SH_K1, SH_K2, SH_K20, SH_K22,
@@ -50,7 +50,7 @@ export function rampColours(): THREE.Vector3[] {
 
 /**
  * The constants every IBL shader gets (src/gl/ibl/constants.ts), the tone-mapping ids and the
- * PCG hash's constants (src/gl/furnace-estimator.ts, for shaders/brdf/integrate/random.glsl).
+ * PCG hash's constants (src/gl/furnace/estimator.ts, for shaders/brdf/integrate/random.glsl).
  */
 export function iblDefines(): Record<string, string> {
   return {

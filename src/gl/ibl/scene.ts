@@ -7,7 +7,7 @@
  */
 import * as THREE from 'three';
 import type { Vec3 } from '../../brdf/index';
-import { CAMERA_DISTANCE, FOV_DEG, directionFromAngles, raySphere, type SurfaceHit } from '../materialView';
+import { CAMERA_DISTANCE, FOV_DEG, directionFromAngles, raySphere, type SurfaceHit } from '../material/view';
 
 export type IblScene = 'sphere' | 'floor';
 

@@ -5,27 +5,27 @@
  * - Ground truth (shaders/furnace/truth.frag): Monte Carlo over the shader BRDF, progressive.
  *   Each `accumulate` adds a batch of sample pairs per pixel to a running sum (two targets,
  *   ping-pong: RGBA32F blending is an extension, a read of the previous sum is not).
- * - Fast path (shaders/furnace/fast.frag): split-sum DFG LUT (src/gl/dfgLut.ts) plus the
- *   Kulla-Conty compensation from the energy table (src/gl/energyTexture.ts).
+ * - Fast path (shaders/furnace/fast.frag): split-sum DFG LUT (src/gl/lut/dfgLut.ts) plus the
+ *   Kulla-Conty compensation from the energy table (src/gl/material/energyTexture.ts).
  * - Display (shaders/furnace/display.frag): both panels, as an image or a heat map of |1 - L|.
  *
- * Everything goes through the page's one THREE.WebGLRenderer (src/gl/renderer.ts). Programs are
+ * Everything goes through the page's one THREE.WebGLRenderer (src/gl/core/renderer.ts). Programs are
  * cached per define set (geometry model, multi-scatter) and shared by every furnace on a page.
  */
 import * as THREE from 'three';
-import type { GeometryModel, Vec3 } from '../brdf/index';
-import { REC709_LUMINANCE } from '../plots/color';
-import { getEnergyTexture } from './energyTexture';
-import { glslFloat } from './glslConstants';
-import { buildShader } from './shaderLoader';
-import { variantDefines, variantFromModel } from './variants';
-import { getDfgLut } from './dfgLut';
-import { TONE_MAPPING_DEFINES } from './programs';
+import type { GeometryModel, Vec3 } from '../../brdf/index';
+import { REC709_LUMINANCE } from '../../color/luminance';
+import { getEnergyTexture } from '../material/energyTexture';
+import { glslFloat } from '../core/glslConstants';
+import { buildShader } from '../core/shaderLoader';
+import { variantDefines, variantFromModel } from '../material/variants';
+import { getDfgLut } from '../lut/dfgLut';
+import { TONE_MAPPING_DEFINES } from '../material/programs';
 import {
   FURNACE_MAX_COLUMNS, FURNACE_MAX_ROWS, FURNACE_SPHERE_MARGIN, targetSize, type CanvasLayout, type TargetSize,
-} from './furnace-layout';
-import { HEAT_LOG_MAX, HEAT_LOG_MIN, HEAT_STOPS } from './furnace-heatmap';
-import { FURNACE_RADIANCE, PCG_DEFINES, SOBOL_BITS } from './furnace-estimator';
+} from './layout';
+import { HEAT_LOG_MAX, HEAT_LOG_MIN, HEAT_STOPS } from './heatmap';
+import { FURNACE_RADIANCE, PCG_DEFINES, SOBOL_BITS } from './estimator';
 
 export { FURNACE_RADIANCE };
 

@@ -10,8 +10,8 @@
  * without OES_texture_float_linear).
  */
 import * as THREE from 'three';
-import type { GeometryModel } from '../brdf/index';
-import { ENERGY_LUT_SIZE, energyTable } from '../brdf/index';
+import type { GeometryModel } from '../../brdf/index';
+import { ENERGY_LUT_SIZE, energyTable } from '../../brdf/index';
 
 /** The texel data: ENERGY_LUT_SIZE^2 (E, 1 - E) pairs, row j (roughness) after row j - 1. */
 export function energyTextureData(geometry: GeometryModel): Float32Array {

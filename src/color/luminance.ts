@@ -1,5 +1,5 @@
 import type { Vec3 } from '../brdf';
-import { linearToSrgb } from '../state/color';
+import { linearToSrgb } from './srgb';
 
 /**
  * Relative luminance weights of linear Rec. 709 / sRGB primaries (ITU-R BT.709-6, item 3.2;

@@ -5,9 +5,10 @@
  * with the same analytic surface the mesh tessellates.
  */
 import * as THREE from 'three';
-import type { Vec3 } from '../brdf/index';
-import { getMaterialProgram, setMaterialUniforms } from './materialApi';
-import type { LightUniform, MaterialUniformValues, MaterialVariant } from './materialApi';
+import type { Vec3 } from '../../brdf/index';
+import { getMaterialProgram, setMaterialUniforms } from './programs';
+import type { LightUniform, MaterialUniformValues } from './programs';
+import type { MaterialVariant } from './variants';
 
 /** Camera distance from the origin; with FOV_DEG the unit sphere fills about 85% of the view. */
 export const CAMERA_DISTANCE = 4.6;

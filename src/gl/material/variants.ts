@@ -8,8 +8,8 @@
  * with the symbols from VARIANT_VOCABULARY_DEFINES, which the loader writes into every shader,
  * so shaders test `#if BRDF_GEOMETRY == GEOMETRY_SCHLICK_GGX` and the cache key stays readable.
  */
-import type { GeometryModel, Model, ResolvedModel } from '../brdf/index';
-import { DEFAULT_MODEL, DIFFUSE_MODELS, FRESNEL_MODELS, GEOMETRY_MODELS, resolveModel } from '../brdf/index';
+import type { GeometryModel, Model, ResolvedModel } from '../../brdf/index';
+import { DEFAULT_MODEL, DIFFUSE_MODELS, FRESNEL_MODELS, GEOMETRY_MODELS, resolveModel } from '../../brdf/index';
 
 export type TermName = 'D' | 'G' | 'F' | 'diffuse' | 'specular';
 export type DebugView = 'none' | TermName;

@@ -1,7 +1,7 @@
 /**
  * Material programs for three.js: the API the site renderer and <pbr-material> use. Stable:
  *
- *   import { getMaterialProgram, setMaterialUniforms, installShaderErrorReporting } from '../gl/programs';
+ *   import { getMaterialProgram, setMaterialUniforms, installShaderErrorReporting } from './programs';
  *   installShaderErrorReporting(renderer);          // once per THREE.WebGLRenderer
  *   const material = getMaterialProgram(variant);    // THREE.ShaderMaterial (a RawShaderMaterial)
  *   mesh.material = material;                        // THREE.SphereGeometry or PlaneGeometry (needs normal, uv)
@@ -13,7 +13,7 @@
  *   widget's draw; it only writes uniform values and never causes a compile.
  * - Every continuous value is a uniform (albedo, metallic, roughness, lights, exposure and also
  *   the tone-mapping curve); only the discrete choices of MaterialVariant select a program.
- * - The energy texture of multi-scatter variants is set here (src/gl/energyTexture.ts).
+ * - The energy texture of multi-scatter variants is set here (src/gl/material/energyTexture.ts).
  * - Lights are directional: `direction` points towards the light (world space, any length),
  *   irradiance at normal incidence = color x intensity, so L_out = sum f_r E (n.l).
  *   Exposure is in EV: the image is scaled by 2^exposure before tone mapping.
@@ -28,10 +28,10 @@
  * and installShaderErrorReporting rewrites three.js's error log to shaders/<file>:<line>.
  */
 import * as THREE from 'three';
-import type { GeometryModel, Vec3 } from '../brdf/index';
-import { energyTable, lookupEnergyLost } from '../brdf/index';
-import type { BuiltShader } from './shaderLoader';
-import { buildShader, shaderCompileError, translateShaderLog, SHADER_HEADER_MARKER } from './shaderLoader';
+import type { GeometryModel, Vec3 } from '../../brdf/index';
+import { energyTable, lookupEnergyLost } from '../../brdf/index';
+import type { BuiltShader } from '../core/shaderLoader';
+import { buildShader, shaderCompileError, translateShaderLog, SHADER_HEADER_MARKER } from '../core/shaderLoader';
 import type { MaterialVariant } from './variants';
 import { variantBuildOptions, variantKey, validateVariant } from './variants';
 import { getEnergyTexture } from './energyTexture';

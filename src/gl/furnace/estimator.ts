@@ -12,17 +12,17 @@
  *   1 / (4 v.h), Walter et al. 2007, eq. 14: pdf of l = G1(v) D(h) / (4 n.v));
  * - diffuse + Kulla-Conty multiple scattering, cosine-weighted samples (pdf n.l / pi).
  */
-import type { Material, Model, Vec3 } from '../brdf/index';
+import type { Material, Model, Vec3 } from '../../brdf/index';
 import {
   D_GGX, G1_Smith, INV_PI, alphaFromRoughness, evaluateTerms, radicalInverseBase2, resolveModel,
   sampleCosineHemisphere, sampleGGX_VNDF,
-} from '../brdf/index';
+} from '../../brdf/index';
 
 const TWO_32 = 4294967296;
 
 /**
  * Radiance of the white furnace's environment, in every direction and channel: the furnace
- * widget's (src/gl/furnace.ts) and the IBL's 'furnace' environment (src/gl/ibl/environments.ts).
+ * widget's (src/gl/furnace/view.ts) and the IBL's 'furnace' environment (src/gl/ibl/environments.ts).
  */
 export const FURNACE_RADIANCE = 1;
 
@@ -32,7 +32,7 @@ export const PCG_INCREMENT = 2891336453;
 export const PCG_OUTPUT_MULTIPLIER = 277803737;
 /**
  * The same three as GLSL defines, for shaders/brdf/integrate/random.glsl's pcgHash: part of the
- * defines of every program that hashes (the furnace's, src/gl/furnace.ts; the IBL's, iblDefines).
+ * defines of every program that hashes (the furnace's, src/gl/furnace/view.ts; the IBL's, iblDefines).
  */
 export const PCG_DEFINES: Readonly<Record<string, string>> = Object.freeze({
   PCG_MULTIPLIER: `${PCG_MULTIPLIER}u`,

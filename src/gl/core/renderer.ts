@@ -25,7 +25,7 @@
  * `window.__pbrRenderer` exposes `stats` (frames, drawCalls, perWidget) and `idle()` for tests.
  */
 import * as THREE from 'three';
-import { installShaderErrorReporting } from './materialApi';
+import { installShaderErrorReporting } from '../material/programs';
 
 /** Largest backing-store side of one widget, in device pixels (bounds memory on huge screens). */
 export const MAX_BACKING_PX = 2048;

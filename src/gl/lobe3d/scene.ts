@@ -1,17 +1,17 @@
 /**
  * The three.js scene of the 3D lobe view of <pbr-lobe>: the surface r(l) * l of src/plots/lobe3d.ts
  * coloured by value (viridis), the surface disk, and n, v and the mirror direction as arrows,
- * seen by an orbiting camera. Rendered through the page's one renderer (src/gl/renderer.ts): the
+ * seen by an orbiting camera. Rendered through the page's one renderer (src/gl/core/renderer.ts): the
  * widget owns the canvas and the RenderClient; this class owns the scene.
  *
  * Lobe frame (n = +z) to three.js (y up): a rotation of -90 deg about x, (x, y, z) -> (x, z, -y),
  * so n points up and the plane of incidence is the screen-facing x-y plane at azimuth 0.
  */
 import * as THREE from 'three';
-import type { Vec3 } from '../brdf';
-import type { LobeMesh } from '../plots/lobe3d';
-import { BACKGROUND, directionFromAngles } from './materialView';
-import { hexToSrgb } from '../state/color';
+import type { Vec3 } from '../../brdf';
+import type { LobeMesh } from '../../plots/lobe3d';
+import { BACKGROUND, directionFromAngles } from '../material/view';
+import { hexToSrgb } from '../../color/srgb';
 
 /**
  * Viridis at t = 0, 1/8, ..., 1 (sRGB): perceptually uniform and readable in greyscale and by

@@ -1,14 +1,14 @@
 /**
  * The defines of shaders/ibl/dfgLut.frag, built in one place for every generator of the DFG LUT:
- * the page's shared LUT (src/gl/dfgLut.ts), the benchmark's (src/gl/ibl/lut.ts) and the GPU
+ * the page's shared LUT (src/gl/lut/dfgLut.ts), the benchmark's (src/gl/ibl/lut.ts) and the GPU
  * tests' raw-WebGL probe (tests/gpu/probePrograms.ts). No three.js here: the probe runs without it.
  */
-import type { GeometryModel, SamplingStrategy } from '../brdf/index';
-import { gaussLegendre } from '../brdf/integrate/gaussLegendre';
-import { clippedOrder } from '../brdf/integrate/splitSum';
-import { DOMINANT_DIRECTION_ORDER } from '../brdf/constants';
-import { glslFloat } from './glslConstants';
-import { variantDefines, variantFromModel } from './variants';
+import type { GeometryModel, SamplingStrategy } from '../../brdf/index';
+import { gaussLegendre } from '../../brdf/integrate/gaussLegendre';
+import { clippedOrder } from '../../brdf/integrate/splitSum';
+import { DOMINANT_DIRECTION_ORDER } from '../../brdf/constants';
+import { glslFloat } from '../core/glslConstants';
+import { variantDefines, variantFromModel } from '../material/variants';
 
 /** How the LUT shader integrates: Hammersley with NDF or VNDF sampling, or the clipped VNDF product rule. */
 export type DfgLutStrategy = SamplingStrategy;

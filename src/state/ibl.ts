@@ -5,9 +5,9 @@
  * every widget); the defaults are those of three.js's MeshStandardMaterial (height-correlated
  * Smith, compensated), so its view is a like-for-like peer.
  */
-import { MATERIAL_SCHEMA } from '../../state/material';
-import type { BooleanParam, EnumParam, NumberParam, Schema, Values } from '../../state/schema';
-import { ENVIRONMENTS, type EnvironmentId } from './environmentList';
+import { MATERIAL_SCHEMA } from './material';
+import type { BooleanParam, EnumParam, NumberParam, Schema, Values } from './schema';
+import { ENVIRONMENTS, type EnvironmentId } from '../gl/ibl/environmentList';
 
 const num = (p: Omit<NumberParam, 'type'>): NumberParam => ({ type: 'number', ...p });
 const bool = (p: Omit<BooleanParam, 'type'>): BooleanParam => ({ type: 'boolean', ...p });

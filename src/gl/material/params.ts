@@ -3,11 +3,12 @@
  * program) and the uniforms (continuous values). A slider that only changes uniforms never
  * changes the variant, so it never compiles anything.
  */
-import type { Material, ResolvedModel } from '../brdf/index';
-import { hexToLinear } from '../state/color';
-import type { MaterialParams } from '../state/material';
-import type { MaterialUniformValues, MaterialVariant } from './materialApi';
-import { sceneLights } from './materialView';
+import type { Material, ResolvedModel } from '../../brdf/index';
+import { hexToLinear } from '../../color/srgb';
+import type { MaterialParams } from '../../state/material';
+import type { MaterialUniformValues } from './programs';
+import type { MaterialVariant } from './variants';
+import { sceneLights } from './view';
 
 export type DebugView = MaterialVariant['debugView'];
 

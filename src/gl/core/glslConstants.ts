@@ -7,7 +7,7 @@
  * INT_CONSTANTS (used as texel indices or loop bounds). A new constant appears in GLSL with no
  * edit here; a non-numeric export fails loudly.
  */
-import * as constants from '../brdf/constants';
+import * as constants from '../../brdf/constants';
 
 /** Constants that GLSL uses as integers (texture sizes, loop bounds). */
 export const INT_CONSTANTS: ReadonlySet<string> = new Set(['ENERGY_LUT_SIZE', 'SPLIT_SUM_HORIZON_STEPS', 'DOMINANT_DIRECTION_ORDER', 'DOMINANT_DIRECTION_SCAN', 'DOMINANT_DIRECTION_STEPS']);

@@ -3,7 +3,7 @@
  * GPU once per renderer (page) per geometry model and size, and shared by every widget that
  * needs it (<pbr-furnace>'s fast path, the IBL widgets).
  *
- *   import { getDfgLut } from '../gl/dfgLut';
+ *   import { getDfgLut } from './dfgLut';
  *   const lut = getDfgLut(renderer, 'schlick-ggx');   // THREE.Texture, size x size, (scale, bias, t) in .rgb
  *   // GLSL: #include "furnace/dfgLut.glsl", then sampleDfgLut(uLut, NdotV, roughness)
  *
@@ -24,10 +24,10 @@
  * valid one.
  */
 import * as THREE from 'three';
-import type { GeometryModel } from '../brdf/index';
-import { GEOMETRY_MODELS } from '../brdf/index';
-import { buildShader } from './shaderLoader';
-import { dfgLutDefines, type DfgLutStrategy } from './dfgLutDefines';
+import type { GeometryModel } from '../../brdf/index';
+import { GEOMETRY_MODELS } from '../../brdf/index';
+import { buildShader } from '../core/shaderLoader';
+import { dfgLutDefines, type DfgLutStrategy } from './defines';
 
 /**
  * Default side: 128 (UE4's and Filament's size). Linear interpolation between its nodes errs by

@@ -6,7 +6,7 @@
  * uniform colour maps of matplotlib 2.0; CC0), as sRGB, linearly interpolated in sRGB between
  * stops (close to the 256-entry map at this scale). Dark = no error, bright = large error.
  */
-import type { Vec3 } from '../brdf/index';
+import type { Vec3 } from '../../brdf/index';
 
 /** The scale spans |1 - L| from 10^LOG_MIN to 10^LOG_MAX: 1e-4 (far below the 0.005 bar) to 1. */
 export const HEAT_LOG_MIN = -4;

@@ -12,8 +12,8 @@
  * Canvas: two panels (ground truth, fast path) of cells, side by side when each cell can be at
  * least MIN_SIDE_BY_SIDE_CELL_PX wide, else stacked; lengths are in cell widths ("units").
  */
-import type { Vec3 } from '../brdf/index';
-import { REC709_LUMINANCE } from '../plots/color';
+import type { Vec3 } from '../../brdf/index';
+import { REC709_LUMINANCE } from '../../color/luminance';
 
 /** Most roughness values (columns) and metallic values (rows) one furnace shows. */
 export const FURNACE_MAX_COLUMNS = 8;
@@ -94,7 +94,7 @@ export function texelOffset(t: TargetSize, column: number, row: number, x: numbe
   return (gy * t.width + gx) * 4;
 }
 
-/** Y of linear RGB with the Rec. 709 weights (src/plots/color.ts). */
+/** Y of linear RGB with the Rec. 709 weights (src/color/luminance.ts). */
 export function luminanceAt(data: ArrayLike<number>, offset: number, scale: number): number {
   return (REC709_LUMINANCE[0] * data[offset]! + REC709_LUMINANCE[1] * data[offset + 1]! + REC709_LUMINANCE[2] * data[offset + 2]!) * scale;
 }

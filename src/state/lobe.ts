@@ -5,9 +5,9 @@
  * <pbr-material>'s entries, so the same attribute reads the same way on every widget.
  */
 import { DIFFUSE_MODELS, FRESNEL_MODELS, GEOMETRY_MODELS, type Model } from '../brdf';
-import { MATERIAL_SCHEMA } from '../state/material';
-import type { EnumParam, NumberParam, Schema, Values } from '../state/schema';
-import type { LobeShading } from './lobe';
+import { MATERIAL_SCHEMA } from './material';
+import type { EnumParam, NumberParam, Schema, Values } from './schema';
+import type { LobeShading } from '../plots/lobe';
 
 const num = (p: Omit<NumberParam, 'type'>): NumberParam => ({ type: 'number', ...p });
 function choice<const T extends string>(p: Omit<EnumParam<T>, 'type'>): EnumParam<T> {

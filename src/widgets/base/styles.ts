@@ -1,0 +1,14 @@
+/** The stylesheets widgets adopt: the shared one first, then the widget's own CSS file. */
+import { unsafeCSS, type CSSResult } from 'lit';
+import WIDGET_CSS from './widget.css?inline';
+import PLOTS_CSS from './plots.css?inline';
+
+/** Rules every widget shares (./widget.css). */
+export const WIDGET_STYLES: CSSResult = unsafeCSS(WIDGET_CSS);
+/** The plot widgets' shared look: curves, axes, legend, panel (./plots.css). */
+export const PLOT_STYLES: CSSResult = unsafeCSS(PLOTS_CSS);
+
+/** A widget's own CSS file (imported with `?inline`) as a stylesheet Lit adopts. */
+export function widgetStyles(...css: string[]): CSSResult[] {
+  return [WIDGET_STYLES, ...css.map((c) => unsafeCSS(c))];
+}

@@ -1,0 +1,153 @@
+/**
+ * The picked point of <pbr-material>: every term at that pixel from the TS reference (what the
+ * `pbr-pick` event carries and a <pbr-lobe follow-pick> follows), and its table.
+ */
+import type { BrdfTerms, BrdfValue, Material, ResolvedModel, Vec3 } from '../../brdf/index';
+import { alphaFromRoughness, directionalReflectance, evaluateBlinnPhong, evaluateBrdf, evaluateTerms } from '../../brdf/index';
+import { directionFromAngles } from '../../gl/material/view';
+import { materialFromParams, modelFromParams } from '../../gl/material/params';
+import type { LinkableTerm, MaterialParams } from '../../state/material';
+
+/** phi steps of the picked point's R(v) integral: ~1e-5 accurate, ~10 ms per pick here. */
+const PICK_REFLECTANCE_PHI_STEPS = 64;
+
+export interface PickDetail {
+  /** Where on the canvas, in CSS pixels from its top-left corner. */
+  canvas: { x: number; y: number };
+  point: Vec3;
+  n: Vec3;
+  v: Vec3;
+  /** Direction to the key light (the one the readout is for). */
+  l: Vec3;
+  material: Material;
+  model: ResolvedModel;
+  /** The shading model the sphere shows ('blinn-phong' is the legacy baseline of lesson 2). */
+  shading: 'cook-torrance' | 'blinn-phong';
+  /** The reference terms at (n, v, l), or null where the BRDF is zero (light below the horizon). */
+  terms: BrdfTerms | null;
+  /** f_r at (n, v, l) as the sphere computes it: Cook-Torrance (= terms) or legacy Blinn-Phong. */
+  lobes: BrdfValue;
+  /**
+   * R(v) = integral f_r (n.l) dω_l per channel: the fraction of uniform white light this point
+   * reflects toward the viewer (energy conservation: <= 1), from the TS reference.
+   */
+  reflectance: Vec3;
+}
+
+/** Where a pick hit the surface (canvas position, the point, its normal and view direction). */
+export interface PickHit {
+  x: number;
+  y: number;
+  point: Vec3;
+  n: Vec3;
+  v: Vec3;
+}
+
+/**
+ * The pick of one point under the current parameters. R(v), the slow part, depends only on the
+ * material, the model, the shading and the point's n and v (not on the lights or the display),
+ * so it is kept and recomputed only when one of those changes.
+ */
+export class PickEvaluator {
+  private cache: { key: unknown[]; value: Vec3 } | null = null;
+
+  evaluate(hit: PickHit, p: MaterialParams): PickDetail {
+    const material = materialFromParams(p);
+    const model = modelFromParams(p);
+    const l = directionFromAngles(p.lightAzimuth, p.lightElevation);
+    const terms = evaluateTerms(material, hit.n, hit.v, l, model);
+    const shading = p.shading;
+    const brdf = (toLight: Vec3): BrdfValue => shading === 'blinn-phong'
+      ? evaluateBlinnPhong(material, hit.n, hit.v, toLight)
+      : evaluateBrdf(material, hit.n, hit.v, toLight, model);
+    const reflectance = this.reflectance(brdf, material, model, shading, hit.n, hit.v);
+    return { canvas: { x: hit.x, y: hit.y }, point: hit.point, n: hit.n, v: hit.v, l, material, model, shading, terms, lobes: brdf(l), reflectance };
+  }
+
+  private reflectance(
+    brdf: (toLight: Vec3) => BrdfValue, material: Material, model: ResolvedModel, shading: PickDetail['shading'], n: Vec3, v: Vec3,
+  ): Vec3 {
+    const key: unknown[] = [shading, ...material.albedo, material.metallic, material.roughness, ...Object.values(model), ...n, ...v];
+    const cached = this.cache;
+    if (cached && cached.key.length === key.length && cached.key.every((k, i) => Object.is(k, key[i]))) {
+      return [...cached.value];
+    }
+    const total = (toLight: Vec3): Vec3 => {
+      const f = brdf(toLight);
+      return [f.diffuse[0] + f.specular[0], f.diffuse[1] + f.specular[1], f.diffuse[2] + f.specular[2]];
+    };
+    const value = directionalReflectance(total, n, v, alphaFromRoughness(material.roughness), PICK_REFLECTANCE_PHI_STEPS);
+    this.cache = { key, value };
+    return [...value];
+  }
+}
+
+/** A BRDF value to 4 significant digits (exponent form outside everyday magnitudes). */
+export function fmt(x: number): string {
+  if (x === 0) return '0';
+  const a = Math.abs(x);
+  return a >= 1e4 || a < 1e-3 ? x.toExponential(3) : x.toPrecision(4);
+}
+const vec = (v: Vec3) => `(${v.map((c) => c.toFixed(3)).join(', ')})`;
+const rgb = (v: Vec3) => v.map(fmt).join(', ');
+
+/** The rows of the picked-point table: label, value, and the equation term the row is. */
+function pickRows(d: PickDetail): [string, string, LinkableTerm?][] {
+  const rows: [string, string, LinkableTerm?][] = [['n', vec(d.n)], ['v', vec(d.v)], ['l', vec(d.l)]];
+  const t = d.terms;
+  if (t && d.shading === 'blinn-phong') {
+    rows.push(
+      ['h', vec(t.h)],
+      ['n·l, n·v', `${t.NdotL.toFixed(3)}, ${t.NdotV.toFixed(3)}`],
+      ['n·h', t.NdotH.toFixed(3)],
+      ['diffuse f_d (r, g, b)', rgb(d.lobes.diffuse), 'diffuse'],
+      ['highlight k_s (n·h)^s (r, g, b)', rgb(d.lobes.specular), 'specular'],
+    );
+  } else if (t) {
+    rows.push(
+      ['h', vec(t.h)],
+      ['n·l, n·v', `${t.NdotL.toFixed(3)}, ${t.NdotV.toFixed(3)}`],
+      ['n·h, v·h', `${t.NdotH.toFixed(3)}, ${t.VdotH.toFixed(3)}`],
+      ['α = roughness²', fmt(t.alpha)],
+      ['D', fmt(t.D), 'D'],
+      ['G', fmt(t.G), 'G'],
+      ['4 (n·l)(n·v)', fmt(4 * t.NdotL * t.NdotV), 'denominator'],
+      ['F (r, g, b)', rgb(t.F), 'F'],
+      ['diffuse f_d (r, g, b)', rgb(t.diffuse), 'diffuse'],
+      ['specular f_s (r, g, b)', rgb(t.specular), 'specular'],
+    );
+  }
+  rows.push(['reflected energy R(v), white light = 1 (r, g, b)', rgb(d.reflectance)]);
+  return rows;
+}
+
+/** The picked point as a table; the row of the equation term being pointed at is highlighted. */
+export function pickTable(d: PickDetail, linkedTerm: LinkableTerm | null): HTMLTableElement {
+  const table = document.createElement('table');
+  const caption = document.createElement('caption');
+  const model = d.shading === 'blinn-phong' ? 'legacy Blinn-Phong: no D, G or F' : 'TS reference';
+  caption.textContent = d.terms
+    ? `Picked point (${model}, key light; values per steradian where a BRDF)`
+    : 'Picked point: the light is below the horizon, so the BRDF is zero';
+  table.append(caption);
+  for (const [label, value, term] of pickRows(d)) {
+    const tr = document.createElement('tr');
+    if (term && term === linkedTerm) tr.className = 'linked';
+    const th = document.createElement('th');
+    th.scope = 'row';
+    th.textContent = label;
+    const td = document.createElement('td');
+    td.textContent = value;
+    tr.append(th, td);
+    table.append(tr);
+  }
+  return table;
+}
+
+/** What the status line says after a pick. */
+export function pickSentence(d: PickDetail): string {
+  const t = d.terms;
+  return t
+    ? `Picked a point: n·l ${t.NdotL.toFixed(3)}, D ${fmt(t.D)}, G ${fmt(t.G)}.`
+    : 'Picked a point where the light is below the horizon: the BRDF is zero there.';
+}
