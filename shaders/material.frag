@@ -1,18 +1,17 @@
 // Material surface for <pbr-material>: direct lighting by up to MATERIAL_MAX_LIGHTS directional
-// lights through evaluateBrdf (the twin of the TS reference), then exposure, tone mapping and
-// sRGB encoding (this shader writes display values to the canvas).
+// lights through the BRDF (lessonShade: the reference of brdf/evaluateBrdf.glsl, the twin of the
+// TS reference, with the lesson's switches and mistakes of shaders/lesson/), then exposure, tone
+// mapping and sRGB encoding (this shader writes display values to the canvas).
 //   L_out = sum_i f_r(v, l_i) E_i (n.l_i),  E_i = light colour x intensity (irradiance at normal
 //   incidence), so a white Lambertian surface facing a light of intensity pi reads 1.
-// Debug views (DEBUG_VIEW) show one term alone, through the same exposure and tone mapping:
-//   D, G, F: the term's value for light 0 (no light colour, no cosine; black where light 0 is
-//   below the horizon); diffuse, specular: that lobe's lit contribution summed over the lights.
-// SHADING_BLINN_PHONG shades with evaluateBlinnPhong (the legacy model: k_s (n.h)^s over a
-// Lambert diffuse, no Fresnel, no masking; twin of src/brdf/BlinnPhong.ts).
+// Debug views (DEBUG_VIEW, lesson/debugView.glsl) show one term alone; the normal map and the
+// baked-lighting mistake come from lesson/surface.glsl.
 // Roughness is a uniform here: 1 - E_avg comes in as uEnergyLossAvg (evaluateBrdf.glsl).
 #define BRDF_ENERGY_LOSS_UNIFORM
-#include "brdf/BlinnPhong.glsl"
+#include "lesson/shading.glsl"
+#include "lesson/surface.glsl"
+#include "lesson/debugView.glsl"
 #include "color/toneMapping.glsl"
-#include "material/normalMap.glsl"
 
 uniform vec3 cameraPosition;
 uniform vec3 uAlbedo;
@@ -36,27 +35,8 @@ const vec2 BUMP_CELLS = vec2(8.0, 8.0);
 const vec2 BUMP_CELLS = vec2(24.0, 12.0); // SphereGeometry uv: u around (2 pi), v pole to pole (pi)
 #endif
 
-BrdfTerms shade(Material m, vec3 n, vec3 v, vec3 l) {
-  BrdfTerms t = evaluateTerms(m, n, v, l);
-#if SHADING == SHADING_BLINN_PHONG
-  BrdfValue legacy = evaluateBlinnPhong(m, n, v, l);
-  t.diffuse = legacy.diffuse;
-  t.specular = legacy.specular;
-#if !BRDF_TERM_SPECULAR
-  t.specular = vec3(0.0);
-#endif
-#if !BRDF_TERM_DIFFUSE
-  t.diffuse = vec3(0.0);
-#endif
-#endif
-  return t;
-}
-
 void main() {
-  Material m = Material(uAlbedo, uMetallic, uRoughness);
-#if MISTAKE_BAKED_LIGHTING
-  m.albedo *= bakedLighting(vUv, BUMP_CELLS);
-#endif
+  Material m = Material(lessonAlbedo(uAlbedo, vUv, BUMP_CELLS), uMetallic, uRoughness);
   vec3 geometric = normalize(vWorldNormal);
   vec3 n = shadingNormal(geometric, vWorldPosition, vUv, BUMP_CELLS);
   vec3 v = normalize(cameraPosition - vWorldPosition);
@@ -66,31 +46,14 @@ void main() {
   vec3 firstTerm = vec3(0.0);
   for (int i = 0; i < MATERIAL_MAX_LIGHTS; i++) {
     if (i >= uLightCount) break;
-    BrdfTerms t = shade(m, n, v, uLightDirection[i]);
-    if (i == 0 && t.valid) {
-#if DEBUG_VIEW == DEBUG_D
-      firstTerm = vec3(t.D);
-#elif DEBUG_VIEW == DEBUG_G
-      firstTerm = vec3(t.G);
-#elif DEBUG_VIEW == DEBUG_F
-      firstTerm = t.F;
-#endif
-    }
+    BrdfTerms t = lessonShade(m, n, v, uLightDirection[i]);
+    if (i == 0 && t.valid) firstTerm = debugTerm(t);
     if (!t.valid) continue;
     vec3 E = uLightIrradiance[i] * t.NdotL;
     diffuse += t.diffuse * E;
     specular += t.specular * E;
   }
 
-#if DEBUG_VIEW == DEBUG_D || DEBUG_VIEW == DEBUG_G || DEBUG_VIEW == DEBUG_F
-  vec3 radiance = firstTerm;
-#elif DEBUG_VIEW == DEBUG_DIFFUSE
-  vec3 radiance = diffuse;
-#elif DEBUG_VIEW == DEBUG_SPECULAR
-  vec3 radiance = specular;
-#else
-  vec3 radiance = diffuse + specular;
-#endif
-  vec3 exposed = radiance * exp2(uExposure);
+  vec3 exposed = debugRadiance(diffuse, specular, firstTerm) * exp2(uExposure);
   outColor = vec4(encodeSRGB(toneMap(exposed, uToneMapping)), 1.0);
 }

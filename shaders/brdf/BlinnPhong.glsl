@@ -3,17 +3,17 @@
 // Synthesized Pictures", eq. 2. Used as a specular "BRDF" it is not normalised: its reflected
 // energy depends on s and can exceed 1 (lesson 2 measures it).
 #include "brdf/evaluateBrdf.glsl"
+#include "brdf/roughness.glsl"
 
-// #region BlinnPhong
-// The exponent of the highlight (n.h)^s (BlinnPhongStable below, the twin of TS BlinnPhong):
-// s = 2 / alpha^2 - 2 (Walter et al. 2007, "Microfacet Models for Refraction through Rough
-// Surfaces", sec. 5.2, the Phong-Beckmann correspondence), clamped at 0. Callers floor the
-// roughness (TS gives Infinity at 0; GLSL would divide by zero).
+// #region shininessFromRoughness
+// The exponent of the highlight (n.h)^s (BlinnPhong below): s = 2 / alpha^2 - 2 (Walter et al.
+// 2007, "Microfacet Models for Refraction through Rough Surfaces", sec. 5.2, the Phong-Beckmann
+// correspondence), clamped at 0; alpha from alphaFromRoughness, floored like every alpha.
 float shininessFromRoughness(float roughness) {
-  float alpha = roughness * roughness;
+  float alpha = alphaFromRoughness(roughness);
   return max(0.0, 2.0 / (alpha * alpha) - 2.0);
 }
-// #endregion BlinnPhong
+// #endregion shininessFromRoughness
 
 // #region evaluateBlinnPhong
 // k_s: a white highlight on dielectrics (as fixed-function lighting had it), the albedo on
@@ -24,11 +24,11 @@ vec3 blinnPhongSpecularColor(Material m) {
 }
 
 // (n.h)^s evaluated as exp(s ln n.h) with ln n.h = ln(1 - |n x h|^2) / 2 (NxH2 from a cross
-// product, as D_GGX takes it): the same value as TS BlinnPhong(NdotH, s), but pow(n.h, s)
-// multiplies fp32's rounding of n.h (6e-8) by s, and s = 2 / r^4 is 2e8 at roughness 0.01.
+// product, as D_GGX takes it), as its TS twin BlinnPhong(NdotH, NxH2, s): pow(n.h, s) would
+// multiply fp32's rounding of n.h (6e-8) by s, and s = 2 / r^4 is 2e8 at roughness 0.01.
 // ln(1 - x) for x < 0.02 by its series -(x + x^2/2 + x^3/3 + x^4/4) (next term below 4e-8 of it).
 // Beyond 45 degrees (x > 1/2) 1 - x would cancel instead, and pow(n.h, s) is the accurate form.
-float BlinnPhongStable(float NdotH, float NxH2, float shininess) {
+float BlinnPhong(float NdotH, float NxH2, float shininess) {
   if (NdotH <= 0.0) return 0.0;
   float x = NxH2;
   if (x > 0.5) return pow(NdotH, shininess);
@@ -50,7 +50,7 @@ BrdfValue evaluateBlinnPhong(Material m, vec3 nIn, vec3 vIn, vec3 lIn) {
   if (!(dot(vl, vl) > 0.0)) return zero;
   vec3 h = normalize(vl);
   vec3 nxh = cross(n, h);
-  float highlight = BlinnPhongStable(dot(n, h), dot(nxh, nxh), shininessFromRoughness(max(m.roughness, MIN_ROUGHNESS_FOR_PRECISION)));
+  float highlight = BlinnPhong(dot(n, h), dot(nxh, nxh), shininessFromRoughness(max(m.roughness, MIN_ROUGHNESS_FOR_PRECISION)));
   float fd = Fd_Lambert() * (1.0 - clamp(m.metallic, 0.0, 1.0));
   return BrdfValue(m.albedo * fd, blinnPhongSpecularColor(m) * highlight);
 }

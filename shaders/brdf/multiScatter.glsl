@@ -1,14 +1,13 @@
 // Kulla and Conty 2017, "Revisiting Physically Based Shading at Imageworks" (SIGGRAPH course
 // notes), sec. "Multiple scattering". Twin of src/brdf/multiScatter.ts.
 //   f_ms = (1 - E(v)) (1 - E(l)) / (pi (1 - E_avg)),  F_ms = F_avg^2 E_avg / (1 - F_avg (1 - E_avg)).
-// Precision: at low roughness 1 - E is 1e-8 .. 1e-4, below what an fp32 E can resolve near 1
-// (its spacing there is 6e-8), so evaluateBrdf feeds f_ms the losses 1 - E(v), 1 - E(l), which
-// the energy texture stores separately (from float64): f_ms_KullaConty_loss(lossV, lossL, lossAvg)
-// is the TS f_ms_KullaConty(Ev, El, EavgLost) at Ev = 1 - lossV, El = 1 - lossL.
+// Precision: at low roughness 1 - E is tiny, below what an fp32 E can resolve near 1 (its
+// spacing there is 6e-8), so f_ms takes the losses 1 - E(v), 1 - E(l), 1 - E_avg, which the
+// energy texture stores separately (from float64), as its TS twin takes them.
 #include "brdf/F_Schlick.glsl"
 
 // #region f_ms_KullaConty
-float f_ms_KullaConty_loss(float lossV, float lossL, float lossAvg) {
+float f_ms_KullaConty(float lossV, float lossL, float lossAvg) {
   return lossAvg > 0.0 ? lossV * lossL * INV_PI / lossAvg : 0.0;
 }
 

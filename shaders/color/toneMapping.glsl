@@ -1,6 +1,6 @@
 // Display transforms applied by the material shaders, in this order: exposure, tone mapping,
-// sRGB encoding. Ids TONE_MAPPING_* are written by src/gl/material/programs.ts (uToneMapping is a uniform,
-// so switching the curve never compiles a program).
+// sRGB encoding. Ids TONE_MAPPING_* are generated defines (src/gl/core/glslConstants.ts) from
+// src/gl/core/toneMapping.ts (uToneMapping is a uniform, so switching the curve never compiles a program).
 
 // #region toneMapping
 // Reinhard, Stark, Shirley, Ferwerda 2002, "Photographic Tone Reproduction for Digital Images",

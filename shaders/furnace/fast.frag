@@ -13,7 +13,7 @@
 // split-sum integrand, the energy table from TS quadrature; so the furnace tests both tables.
 #include "brdf/evaluateBrdf.glsl"
 #include "furnace/sphere.glsl"
-#include "furnace/dfgLut.glsl"
+#include "brdf/integrate/lutCoords.glsl"
 
 uniform highp sampler2D uDfgLut;
 uniform float uRadiance;
@@ -35,7 +35,7 @@ void main() {
   float metallic = clamp(uMetallic[s.row], 0.0, 1.0);
   Material m = Material(uAlbedo, metallic, roughness);
   vec3 F0 = specularF0(m);
-  vec2 dfg = sampleDfgLut(uDfgLut, s.NdotV, roughness);
+  vec2 dfg = dfgLookup(uDfgLut, float(textureSize(uDfgLut, 0).x), s.NdotV, roughness).xy;
   vec3 single = F0 * dfg.x + dfg.y;
   vec3 L = single + (1.0 - metallic) * uAlbedo * (1.0 - single);
 #if BRDF_MULTI_SCATTER

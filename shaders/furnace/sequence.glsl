@@ -1,5 +1,6 @@
 // Progressive quasi-random points for the furnace's ground truth, one independent scramble per
-// pixel. Twin of furnaceScrambleKeys and furnacePoint in src/gl/furnace/estimator.ts.
+// pixel. Twin of furnaceScrambleKeys and furnacePoint in src/gl/furnace/estimator.ts (whose
+// sobol2Bits and pcgHash are src/brdf/integrate/random.ts).
 // - Points: the first two dimensions of Sobol's sequence, (van der Corput, Sobol' dimension 2),
 //   a (0, 2)-sequence (sobol2Bits and pcgHash: brdf/integrate/random.glsl).
 // - Scramble: random digit scrambling, an XOR of each coordinate's bits with a per-pixel key,
@@ -17,7 +18,7 @@ uvec2 furnaceScrambleKeys(ivec2 p, int width) {
 }
 
 // Point i in [0, 1)^2. The Sobol coordinate keeps SOBOL_BITS bits, so that float() is exact and < 1.
-// SOBOL_BITS is generated from src/gl/furnace/estimator.ts (src/gl/furnace/view.ts).
+// SOBOL_BITS is a generated define (src/gl/core/glslConstants.ts) from src/gl/furnace/estimator.ts.
 vec2 furnacePoint(uint i, uvec2 keys) {
   float u1 = radicalInverseBase2(i ^ keys.x);
   float u2 = float((sobol2Bits(i) ^ keys.y) >> uint(32 - SOBOL_BITS)) / exp2(float(SOBOL_BITS));

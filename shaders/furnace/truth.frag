@@ -19,9 +19,9 @@
 // Multiple scattering (FURNACE_MULTI_SCATTER): evaluateTerms is built single-scattering and the
 // Kulla-Conty lobe is added in the cosine steps by evaluateBrdf.glsl's multiScatterLobeAt, the
 // function its multiScatterLobe calls (the same energy-table lookups and f_ms / F_ms functions,
-// same arguments), with its loop-invariant parts, 1 - E_avg (a 47-segment integral per call),
-// F_ms and 1 - E(n.v), computed once per pixel instead of once per sample: evaluateTerms with
-// BRDF_MULTI_SCATTER takes 10x longer here.
+// same arguments), with its loop-invariant parts, 1 - E_avg (an integral over the table per call),
+// F_ms and 1 - E(n.v), computed once per pixel instead of once per sample (evaluateTerms with
+// BRDF_MULTI_SCATTER would integrate 1 - E_avg at every sample).
 // Nothing here reads a table of the fast path: the two renders share only the BRDF (and, with
 // compensation, the energy table that defines the Kulla-Conty lobe itself).
 #include "brdf/evaluateBrdf.glsl"

@@ -1,6 +1,6 @@
 // Directions shared by every IBL pass: cube-map faces, the equirectangular (latitude-longitude)
 // mapping, a tangent frame, and the two mip-level rules (roughness -> lod, sample pdf -> lod).
-// Constants (IBL_*) are generated from src/gl/ibl/constants.ts by src/gl/ibl/programs.ts.
+// Constants (IBL_*) are generated defines (src/gl/core/glslConstants.ts) from src/gl/ibl/constants.ts.
 #include "brdf/integrate/basis.glsl"
 
 // #region cubeFaceDirection
@@ -19,9 +19,9 @@ vec3 cubeFaceDirection(int face, vec2 st) {
 
 // Solid angle of a small square of side `side` centred at (sc, tc) on a cube face at distance 1:
 // the area element dA cos(theta) / r^2 = dA / (1 + sc^2 + tc^2)^(3/2) (Driscoll 2012, "Cubemap
-// Texel Solid Angle"), exact to O(side^2) relative (5e-5 for a 128-texel face). The exact
-// antiderivative atan(x y / sqrt(x^2 + y^2 + 1)) is not used: differences of atan values for a
-// 1e-4 sr texel need the atan to ~1e-8, and SwiftShader's is good to ~1e-4.
+// Texel Solid Angle"), exact to O(side^2) relative. The exact antiderivative
+// atan(x y / sqrt(x^2 + y^2 + 1)) is not used: differences of atan values for a texel's small
+// solid angle need the atan to far more digits than SwiftShader's approximate atan has.
 float cubeTexelSolidAngle(vec2 st, float side) {
   float r2 = 1.0 + dot(st, st);
   return side * side / (r2 * sqrt(r2));

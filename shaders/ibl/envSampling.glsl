@@ -37,8 +37,8 @@ int searchCdf(highp sampler2D cdf, int row, int n, float u, out float t) {
 // #region sampleEnvironment
 // A direction from the environment's distribution, and the texel it was drawn from: callers read
 // the radiance and pdf of that texel rather than looking the direction up again, because the
-// direction's sin/cos are only good to ~2e-4 on SwiftShader, enough to land a few per cent of the
-// samples of a small texel (a sun) in a neighbour.
+// direction's sin/cos are approximate on SwiftShader (tests/gpu/lut.spec.ts allows for them),
+// enough to land some of the samples of a small texel (a sun) in a neighbour.
 vec3 sampleEnvironment(vec2 u, out ivec2 texel) {
   ivec2 size = textureSize(uEquirect, 0);
   float tRow, tColumn;

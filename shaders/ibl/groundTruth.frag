@@ -15,7 +15,7 @@
 #include "brdf/evaluateBrdf.glsl"
 #include "ibl/common.glsl"
 #include "ibl/scene.glsl"
-#include "ibl/random.glsl"
+#include "ibl/rotatedSobol.glsl"
 #include "ibl/envSampling.glsl"
 #include "ibl/irradiance.glsl"
 

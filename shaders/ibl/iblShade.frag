@@ -1,7 +1,7 @@
 // The split-sum sphere (or floor): every pixel of the analytic scene shaded by splitSumShade
-// (splitSum.glsl) from the precomputed environment. Writes linear radiance, alpha = 1 where the
+// (splitSumShade.glsl) from the precomputed environment. Writes linear radiance, alpha = 1 where the
 // surface is hit and 0 elsewhere (the mask every comparison uses).
-#include "ibl/splitSum.glsl"
+#include "ibl/splitSumShade.glsl"
 #include "ibl/scene.glsl"
 #include "ibl/sh9.glsl"
 

@@ -10,7 +10,7 @@
 #include "brdf/D_GGX.glsl"
 #include "brdf/integrate/hammersley.glsl"
 #include "brdf/integrate/samplers.glsl"
-#include "brdf/integrate/splitSum.glsl"
+#include "brdf/roughness.glsl"
 #include "ibl/common.glsl"
 
 // #region prefilterGGX

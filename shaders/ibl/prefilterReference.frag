@@ -7,9 +7,9 @@
 // (roughness lodToRoughness(m), common.glsl).
 #include "brdf/D_GGX.glsl"
 #include "brdf/integrate/samplers.glsl"
-#include "brdf/integrate/splitSum.glsl"
+#include "brdf/roughness.glsl"
 #include "ibl/common.glsl"
-#include "ibl/random.glsl"
+#include "ibl/rotatedSobol.glsl"
 #include "ibl/envSampling.glsl"
 
 uniform highp sampler2D uDirections; // RGBA32F, K x 1: unit directions R

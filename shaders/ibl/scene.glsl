@@ -2,10 +2,8 @@
 // shade exactly the same points: the unit sphere at the origin (src/gl/material/view.ts), or a
 // square floor y = 0 of half-size uFloorHalfSize seen at a grazing angle. The camera is a
 // pinhole: vertical field of view 2 atan(uTanHalfFov), square pixels, the ray through the centre
-// of the fragment (what three.js's projection of the same camera rasterises).
-
-#define IBL_SCENE_SPHERE 0
-#define IBL_SCENE_FLOOR 1
+// of the fragment (what three.js's projection of the same camera rasterises). uScene is one of
+// IBL_SCENE_SPHERE, IBL_SCENE_FLOOR (generated from src/gl/ibl/constants.ts IBL_SCENES).
 
 uniform vec3 uCameraPosition;
 uniform vec3 uCameraRight;

@@ -1,6 +1,7 @@
 // A procedural normal map (no texture to load) and the tangent frame to apply it, for the
-// normal-mapping lesson. NORMAL_MAP (src/gl/material/variants.ts) selects none, the correct tangent-space
-// mapping, or the classic mistake of using the tangent-space normal as a world-space normal.
+// normal-mapping lesson. Which of them a material uses (NORMAL_MAP: none, the correct
+// tangent-space mapping, or the classic mistake of using the tangent-space normal as a
+// world-space normal) is chosen in shaders/lesson/surface.glsl.
 
 // #region bumpNormal
 // Tangent-space normal of a grid of round bumps: in each cell, inside radius BUMP_RADIUS, the
@@ -34,30 +35,3 @@ mat3 cotangentFrame(vec3 N, vec3 p, vec2 uv) {
   return mat3(T * scale, B * scale, N);
 }
 // #endregion cotangentFrame
-
-// The shading normal of NORMAL_MAP for a geometric normal N at world position p.
-vec3 shadingNormal(vec3 N, vec3 p, vec2 uv, vec2 cells) {
-#if NORMAL_MAP == NORMAL_MAP_TANGENT
-  return normalize(cotangentFrame(N, p, uv) * bumpNormal(uv, cells));
-#elif NORMAL_MAP == NORMAL_MAP_WRONG_SPACE
-  // Mistake: the tangent-space normal used as if it were in world space.
-  return normalize(bumpNormal(uv, cells));
-#else
-  return N;
-#endif
-}
-
-// #region bakedLighting
-// The "lighting baked into the albedo" mistake of lesson 11: the albedo is taken from a photo of
-// the bumpy material lit from the upper left, so the bumps' shading is painted into the colour.
-// Flat parts keep the true albedo (the photo's light is scaled so that n = +z reads 1), lit bump
-// sides are brighter, shadowed sides fall to the photo's ambient; none of it follows the
-// renderer's lights, and the surface itself stays flat.
-const vec3 BAKED_LIGHT_DIRECTION = vec3(-0.48, 0.6, 0.64); // unit, tangent space
-const float BAKED_AMBIENT = 0.3;
-
-float bakedLighting(vec2 uv, vec2 cells) {
-  float lit = max(dot(bumpNormal(uv, cells), BAKED_LIGHT_DIRECTION), 0.0) / BAKED_LIGHT_DIRECTION.z;
-  return BAKED_AMBIENT + (1.0 - BAKED_AMBIENT) * lit;
-}
-// #endregion bakedLighting

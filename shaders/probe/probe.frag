@@ -1,9 +1,10 @@
-// GPU probe (tests/gpu/probe.html): one BRDF evaluation per texel, through the same
-// evaluateBrdf/evaluateTerms the material shaders use (evaluateBlinnPhong with SHADING_BLINN_PHONG),
-// into RGBA32F targets read back as floats.
+// GPU probe (tests/gpu/probe.html): one BRDF evaluation per texel, through the same lessonShade
+// the material shader uses (the reference of brdf/evaluateBrdf.glsl with the lesson's switches of
+// shaders/lesson/, all at the reference by default; evaluateBlinnPhong's lobes with
+// SHADING_BLINN_PHONG), into RGBA32F targets read back as floats.
 // Inputs: uInputs is W x 4H RGBA32F; for output texel (x, y) the rows y, y + H, y + 2H, y + 3H
 // hold (albedo, metallic), (n, roughness), (v, -), (l, -).
-#include "brdf/BlinnPhong.glsl"
+#include "lesson/shading.glsl"
 
 uniform highp sampler2D uInputs;
 uniform int uRows;
@@ -20,14 +21,9 @@ void main() {
   vec4 c = texelFetch(uInputs, p + ivec2(0, 2 * uRows), 0);
   vec4 d = texelFetch(uInputs, p + ivec2(0, 3 * uRows), 0);
   Material m = Material(a.rgb, a.a, b.w);
-  BrdfTerms t = evaluateTerms(m, b.xyz, c.xyz, d.xyz);
-#if SHADING == SHADING_BLINN_PHONG
-  BrdfValue f = evaluateBlinnPhong(m, b.xyz, c.xyz, d.xyz);
-#else
-  BrdfValue f = evaluateBrdf(m, b.xyz, c.xyz, d.xyz);
-#endif
-  outDiffuse = vec4(f.diffuse, 1.0);
-  outSpecular = vec4(f.specular, 1.0);
+  BrdfTerms t = lessonShade(m, b.xyz, c.xyz, d.xyz);
+  outDiffuse = vec4(t.diffuse, 1.0);
+  outSpecular = vec4(t.specular, 1.0);
   outDGV = t.valid ? vec4(t.D, t.G, t.V, 1.0) : vec4(0.0);
   outF = t.valid ? vec4(t.F, t.NdotH) : vec4(0.0);
 }

@@ -10,9 +10,9 @@ export const PI = Math.PI;
 export const INV_PI = 1 / Math.PI;
 
 /**
- * Smallest perceptual roughness honoured. Roughness is exact down to this value and clamped to it
- * below: at r = 0 the GGX NDF is a delta (0/0 at the peak). 0.01 gives alpha = 1e-4 and
- * alpha^2 = 1e-8, comfortably inside fp32 (min normal 1.2e-38).
+ * Smallest perceptual roughness honoured (alphaFromRoughness, src/brdf/roughness.ts). Roughness is
+ * exact down to this value and clamped to it below: at r = 0 the GGX NDF is a delta (0/0 at the
+ * peak). 0.01 gives alpha = 1e-4 and alpha^2 = 1e-8, comfortably inside fp32 (min normal 1.2e-38).
  */
 export const MIN_ROUGHNESS = 0.01;
 
@@ -45,8 +45,7 @@ export const TABLE_MIN_NDOTV = 1e-4;
  * Bisection steps that find, along one ray of the visible-normal disk, where the reflected
  * direction crosses the horizon (splitSumClipped, src/brdf/integrate/splitSum.ts). 12 steps put
  * the end of the ray within 2^-12 of the crossing, where the integrand is already ~0 (G -> 0 at
- * n.l = 0). Measured on the 32^2 table at 256 evaluations: 20 steps improve the max error by
- * 6e-5 (8.8e-4 -> 8.2e-4); 8 steps double it (2.0e-3).
+ * n.l = 0), so more steps buy little and fewer leave the kink inside the Gauss rule.
  */
 export const SPLIT_SUM_HORIZON_STEPS = 12;
 
@@ -54,11 +53,10 @@ export const SPLIT_SUM_HORIZON_STEPS = 12;
  * The fitted dominant direction of the split sum (src/brdf/integrate/dominantDirection.ts):
  * the true lobe is sampled by splitSumClipped's rule at this order (order^2 points); the mix
  * factor t is found by a scan of SCAN + 1 equally spaced values in [0, BRACKET x the centroid's t]
- * (the optimum lies between the mirror and the centroid: at roughness 0.3 .. 0.8 it is 0.55 .. 0.8
- * of the centroid's t, so 1.25 leaves a margin), then golden-section steps around the best of
- * them (bracket shrunk to 2 / SCAN x 0.618^STEPS = 2e-3 of the search range). Measured on the
- * 32^2 table against order 8 with a scan of 16: t moves by 0.015 at most, where the lobe is broad
- * and the direction barely matters (n.v 0.94, roughness 0.8: 0.3 degrees), for 2.5 times less work.
+ * (the optimum lies between the mirror and the centroid, so a bracket a quarter beyond the
+ * centroid leaves a margin), then golden-section steps around the best of them (bracket shrunk
+ * to 2 / SCAN x 0.618^STEPS = 2e-3 of the search range). How close the fit comes to the L2
+ * optimum is tested in tests/unit/brdf-exact.test.ts and, for the GLSL twin, tests/gpu/lut.spec.ts.
  */
 export const DOMINANT_DIRECTION_ORDER = 6;
 export const DOMINANT_DIRECTION_BRACKET = 1.25;
@@ -78,6 +76,7 @@ export const ENERGY_LUT_SIZE = 48;
 
 /**
  * Warp of the energy table's n.v axis: u = mu (1 + w) / (mu + w), w = ENERGY_U_WARP alpha
- * (src/brdf/integrate/energy.ts; 0.5 measured best of 0.1 to 1 for the 48-node table).
+ * (src/brdf/integrate/energy.ts): w sets where the table spends its nodes, on the scale
+ * mu ~ alpha of E's grazing fall-off (the table's accuracy is tested in tests/unit/brdf-exact.test.ts).
  */
 export const ENERGY_U_WARP = 0.5;

@@ -11,7 +11,7 @@ import { Fd_Lambert } from './Fd_Lambert';
 import { Fd_Burley } from './Fd_Burley';
 import { f_ms_KullaConty, F_ms_KullaConty } from './multiScatter';
 import { energyTable, lookupEnergy, lookupEnergyLost } from './integrate/energy';
-import { alphaFromRoughness } from './integrate/splitSum';
+import { alphaFromRoughness } from './roughness';
 
 /** f_r split into its diffuse and specular lobes (linear RGB, per steradian, no cosine). */
 export interface BrdfValue {
@@ -54,7 +54,8 @@ function fresnel(model: ResolvedModel, VdotH: number, F0: Vec3): Vec3 {
 }
 
 /**
- * Every term of the BRDF at one configuration, or null where f_r is zero by definition:
+ * Every term of the BRDF at one configuration, or null where f_r is zero by definition
+ * (twin of evaluateTerms in shaders/brdf/evaluateBrdf.glsl, whose invalid terms say valid = false):
  * v or l at or below the horizon (n.v <= 0, n.l <= 0) or h undefined (l = -v).
  * Directions need not be unit length; zero-length ones give null.
  */
@@ -98,11 +99,12 @@ function diffuseLobe(model: ResolvedModel, m: Material, F: Vec3, metallic: numbe
   return [(1 - F[0]) * m.albedo[0] * fd, (1 - F[1]) * m.albedo[1] * fd, (1 - F[2]) * m.albedo[2] * fd];
 }
 
+/** The Kulla-Conty lobe f_ms F_ms, E and 1 - E_avg from the model's energy table (twin of multiScatterLobe, evaluateBrdf.glsl). */
 function multiScatterLobe(model: ResolvedModel, F0: Vec3, NdotV: number, NdotL: number, roughness: number): Vec3 {
   const table = energyTable(model.geometry);
   const lost = lookupEnergyLost(table, roughness);
   const Eavg = 1 - lost;
-  const base = f_ms_KullaConty(lookupEnergy(table, NdotV, roughness), lookupEnergy(table, NdotL, roughness), lost);
+  const base = f_ms_KullaConty(1 - lookupEnergy(table, NdotV, roughness), 1 - lookupEnergy(table, NdotL, roughness), lost);
   return [base * F_ms_KullaConty(F0[0], Eavg), base * F_ms_KullaConty(F0[1], Eavg), base * F_ms_KullaConty(F0[2], Eavg)];
 }
 

@@ -10,6 +10,7 @@ export { evaluateBrdf, evaluateTerms, specularF0 } from './evaluateBrdf';
 export { splitSum, directionalAlbedo, averageAlbedo } from './albedo';
 export * from './constants';
 
+export { alphaFromRoughness } from './roughness';
 export { D_GGX } from './D_GGX';
 export { Lambda_GGX } from './Lambda_GGX';
 export { G1_Smith } from './G1_Smith';
@@ -25,18 +26,15 @@ export { f_ms_KullaConty, F_ms_KullaConty } from './multiScatter';
 export { G_BY_MODEL, V_BY_MODEL } from './geometry';
 
 export type { SplitSum, SamplingStrategy, SplitSumTableOptions } from './integrate/splitSum';
-export { alphaFromRoughness, splitSumQuadrature, splitSumMonteCarlo, splitSumClipped, splitSumTable, tableNdotV, tableRoughness } from './integrate/splitSum';
+export { splitSumQuadrature, splitSumMonteCarlo, splitSumClipped, splitSumTable } from './integrate/splitSum';
+export { tableNdotV, tableRoughness, nodeAxis, dfgLookup } from './integrate/lutCoords';
 export { dominantDirectionMix } from './integrate/dominantDirection';
 export { goldenSectionMax } from './integrate/goldenSection';
 export type { EnergyTable } from './integrate/energy';
-export { energyTable, lookupEnergy, lookupEnergyAvg, lookupEnergyLost, energyU, energyMu, energyRowRoughness, energyY } from './integrate/energy';
+export { energyTable, lookupEnergy, lookupEnergyLost, energyU, energyMu, energyRowRoughness, energyY } from './integrate/energy';
 export * from './integrate/samplers';
-export { hammersley, radicalInverseBase2, mulberry32 } from './integrate/hammersley';
-export { gaussLegendre, integrate1D, integratePanels } from './integrate/gaussLegendre';
-
-import { F_Dielectric } from './F_Dielectric';
-/** Exact unpolarised Fresnel reflectance of a dielectric (see F_Dielectric). */
-export function fresnelDielectric(cosTheta: number, eta: number): number {
-  return F_Dielectric(cosTheta, eta);
-}
+export { hammersley, radicalInverseBase2 } from './integrate/hammersley';
+export { sobol2Bits, pcgHash, mulberry32 } from './integrate/random';
+export { orthonormalBasis } from './integrate/basis';
+export { gaussLegendre, integrate1D } from './integrate/gaussLegendre';
 export { directionalReflectance } from './integrate/reflectance';

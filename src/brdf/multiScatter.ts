@@ -6,11 +6,13 @@ import { F_avg_Schlick } from './F_Schlick';
  * notes), sec. "Multiple scattering", eq. for f_ms: the energy lost by single scattering,
  *   f_ms = (1 - E(v)) (1 - E(l)) / (pi (1 - E_avg)),
  * which is reciprocal and integrates (with cosine) to exactly 1 - E(v). E is the directional
- * albedo with F = 1; `EavgLost` is 1 - E_avg, passed directly so it keeps its digits as E_avg -> 1.
+ * albedo with F = 1. The arguments are the losses lossV = 1 - E(v), lossL = 1 - E(l) and
+ * lossAvg = 1 - E_avg, passed directly so they keep their digits as E -> 1 (the GLSL twin,
+ * shaders/brdf/multiScatter.glsl, reads them from a texture that stores 1 - E for that reason).
  * Zero when single scattering loses nothing.
  */
-export function f_ms_KullaConty(Ev: number, El: number, EavgLost: number): number {
-  return EavgLost > 0 ? ((1 - Ev) * (1 - El) * INV_PI) / EavgLost : 0;
+export function f_ms_KullaConty(lossV: number, lossL: number, lossAvg: number): number {
+  return lossAvg > 0 ? (lossV * lossL * INV_PI) / lossAvg : 0;
 }
 
 /**

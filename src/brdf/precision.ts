@@ -202,7 +202,7 @@ export function evaluateBrdfEmulated(m: Material, nIn: Vec3, vIn: Vec3, lIn: Vec
   // float64 reference does).
   const perceptual = A.c(Math.min(1, Math.max(0, m.roughness)));
   const roughness = A.c(Math.min(1, Math.max(minRoughnessFor(p), m.roughness)));
-  const alpha = A.mul(roughness, roughness);
+  const alpha = A.mul(roughness, roughness); // alphaFromRoughness (roughness.glsl) in A's arithmetic
   const metallic = A.c(Math.min(1, Math.max(0, m.metallic)));
   const albedo = A.vec(m.albedo);
   const F0 = albedo.map((c) => A.add(A.mul(DIELECTRIC_F0, A.sub(1, metallic)), A.mul(c, metallic))) as unknown as Vec3;

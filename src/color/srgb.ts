@@ -9,13 +9,13 @@ export type RGB = readonly [number, number, number];
  * linear below 0.04045, a 2.4 power above).
  */
 export function srgbToLinear(c: number): number {
-  return c <= 0.04045 ? c / 12.92 : Math.pow((c + 0.055) / 1.055, 2.4);
+  return c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4;
 }
 // #endregion srgbToLinear
 
 /** Inverse of srgbToLinear (IEC 61966-2-1:1999, section 5.3). */
 export function linearToSrgb(c: number): number {
-  return c <= 0.0031308 ? c * 12.92 : 1.055 * Math.pow(c, 1 / 2.4) - 0.055;
+  return c <= 0.0031308 ? c * 12.92 : 1.055 * c ** (1 / 2.4) - 0.055;
 }
 
 /** '#rrggbb' to sRGB channels in [0, 1]; the input must already be validated. */

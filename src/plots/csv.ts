@@ -24,13 +24,13 @@ export function toCsv(table: CsvTable): string {
     if (/[\r\n]/.test(value)) throw new Error(`CSV meta value for ${key} has a line break`);
     lines.push(`# ${key}=${value}`);
   }
-  table.columns.forEach((c) => checkText(c, 'column'));
+  for (const c of table.columns) checkText(c, 'column');
   lines.push(table.columns.join(','));
   for (const row of table.rows) {
     if (row.length !== table.columns.length) throw new Error('CSV row length differs from the header');
     lines.push(row.map((x) => String(x)).join(','));
   }
-  return lines.join('\n') + '\n';
+  return `${lines.join('\n')}\n`;
 }
 
 export function parseCsv(text: string): CsvTable {

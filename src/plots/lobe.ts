@@ -22,7 +22,7 @@ import {
   type ResolvedModel,
   type Vec3,
 } from '../brdf';
-import { MIN_ROUGHNESS, alphaFromRoughness, goldenSectionMax } from '../brdf';
+import { alphaFromRoughness, goldenSectionMax } from '../brdf';
 import { cross, dot, normalize, scale } from '../brdf/vec3';
 import { luminance } from '../color/luminance';
 

@@ -1,6 +1,6 @@
 /**
- * The parameters of <pbr-lobe> and <pbr-energy> as src/state schemas (one description per
- * parameter: attribute, label, range, default), plus the parser of the lobe's composite
+ * The parameters of <pbr-lobe> as a src/state schema (one description per parameter:
+ * attribute, label, range, default), plus the parser of the lobe's composite
  * `compare` attribute. Pure, so it is unit-tested in Node. The model pickers reuse
  * <pbr-material>'s entries, so the same attribute reads the same way on every widget.
  */
@@ -46,22 +46,6 @@ export const LOBE_SCHEMA = {
 
 export type LobeSchema = typeof LOBE_SCHEMA;
 export type LobeValues = Values<LobeSchema>;
-
-export const ENERGY_SCHEMA = {
-  roughness: num({ name: 'roughness', attribute: 'roughness', label: 'Roughness', unit: '', default: 1,
-    min: 0, max: 1, step: 0.01, digits: 2, help: 'Roughness of the E(n·v) curves and of the headline numbers.' }),
-  geometry: { ...MATERIAL_SCHEMA.geometry, label: 'Highlighted model', default: 'smith-height-correlated' },
-  multiScatter: { ...MATERIAL_SCHEMA.multiScatter, label: 'Highlight the compensated curve' },
-  view: choice({ name: 'view', attribute: 'view', label: 'Show', unit: '', default: 'both',
-    options: [
-      { value: 'both', label: 'E(n·v) and E_avg' },
-      { value: 'albedo', label: 'E(n·v) only' },
-      { value: 'average', label: 'E_avg(roughness) only' },
-    ] }),
-} as const satisfies Schema;
-
-export type EnergySchema = typeof ENERGY_SCHEMA;
-export type EnergyValues = Values<EnergySchema>;
 
 export const SHADINGS: readonly LobeShading[] = ['cook-torrance', 'blinn-phong'];
 

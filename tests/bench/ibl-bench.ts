@@ -11,13 +11,15 @@
 import * as THREE from 'three';
 import type { GeometryModel } from '../../src/brdf/index';
 import { splitSumQuadrature, tableNdotV, tableRoughness } from '../../src/brdf/index';
-import { installShaderErrorReporting } from '../../src/gl/material/programs';
+import { installShaderErrorReporting } from '../../src/gl/core/programs';
 import { buildDfgLut, getLut, type LutStrategy } from '../../src/gl/ibl/lut';
 import { DFG_LUT_DEFAULT_SIZE, DFG_LUT_SAMPLES, DFG_LUT_STRATEGY } from '../../src/gl/lut/dfgLut';
 import { loadEnvironment, type EnvironmentId } from '../../src/gl/ibl/environments';
-import { EnvironmentGpu, levelRoughness, type PrefilterSettings } from '../../src/gl/ibl/pipeline';
-import { PREFILTER_LEVELS } from '../../src/gl/ibl/constants';
-import { drawPass, iblMaterial } from '../../src/gl/ibl/programs';
+import { EnvironmentGpu, type PrefilterSettings } from '../../src/gl/ibl/pipeline';
+import { PREFILTER_LEVELS, levelRoughness } from '../../src/gl/ibl/constants';
+import { iblProgram } from '../../src/gl/ibl/programs';
+import { drawFullscreen } from '../../src/gl/core/fullscreenPass';
+import { floatDataTexture, floatTarget } from '../../src/gl/core/targets';
 import { syncRead } from '../../src/gl/ibl/timing';
 import { IblComparison, type IblSettings } from '../../src/gl/ibl/comparison';
 import { hexToLinear } from '../../src/color/srgb';
@@ -89,10 +91,7 @@ function directionTexture(): THREE.DataTexture {
     const r = Math.sqrt(1 - y * y);
     data.set([r * Math.cos(golden * k), y, r * Math.sin(golden * k), 1], 4 * k);
   }
-  const t = new THREE.DataTexture(data, DIRECTIONS, 1, THREE.RGBAFormat, THREE.FloatType);
-  t.minFilter = t.magFilter = THREE.NearestFilter;
-  t.needsUpdate = true;
-  return t;
+  return floatDataTexture(data, DIRECTIONS, 1, THREE.RGBAFormat, { name: 'bench/directions' });
 }
 const directions = directionTexture();
 
@@ -104,16 +103,15 @@ async function reference(id: EnvironmentId): Promise<Float32Array> {
   let ref = references.get(id);
   if (!ref) {
     const env = await environment(id);
-    const m = iblMaterial('prefilterReference', 'schlick-ggx');
-    const u = m.uniforms;
-    u.uDirections!.value = directions;
-    u.uSamples!.value = REFERENCE_SAMPLES;
-    u.uEquirect!.value = env.equirect;
-    u.uMarginalCdf!.value = env.marginal;
-    u.uConditionalCdf!.value = env.conditional;
-    u.uEnvNorm!.value = env.tables.norm;
-    const target = new THREE.WebGLRenderTarget(DIRECTIONS, PREFILTER_LEVELS, { type: THREE.FloatType, depthBuffer: false });
-    drawPass(renderer, m, { target });
+    const { material, uniforms: u } = iblProgram('prefilterReference', 'schlick-ggx');
+    u.uDirections.value = directions;
+    u.uSamples.value = REFERENCE_SAMPLES;
+    u.uEquirect.value = env.equirect;
+    u.uMarginalCdf.value = env.marginal;
+    u.uConditionalCdf.value = env.conditional;
+    u.uEnvNorm.value = env.tables.norm;
+    const target = floatTarget(DIRECTIONS, PREFILTER_LEVELS, { name: 'bench/prefilter-reference' });
+    drawFullscreen(renderer, material, { target });
     ref = new Float32Array(DIRECTIONS * PREFILTER_LEVELS * 4);
     renderer.readRenderTargetPixels(target, 0, 0, DIRECTIONS, PREFILTER_LEVELS, ref);
     target.dispose();
@@ -123,12 +121,12 @@ async function reference(id: EnvironmentId): Promise<Float32Array> {
 }
 
 function probe(cube: THREE.Texture, lodScale: number): Float32Array {
-  const m = iblMaterial('cubeProbe', 'schlick-ggx');
-  m.uniforms.uCube!.value = cube;
-  m.uniforms.uDirections!.value = directions;
-  m.uniforms.uLodScale!.value = lodScale;
-  const target = new THREE.WebGLRenderTarget(DIRECTIONS, PREFILTER_LEVELS, { type: THREE.FloatType, depthBuffer: false });
-  drawPass(renderer, m, { target });
+  const { material, uniforms: u } = iblProgram('cubeProbe', 'schlick-ggx');
+  u.uCube.value = cube;
+  u.uDirections.value = directions;
+  u.uLodScale.value = lodScale;
+  const target = floatTarget(DIRECTIONS, PREFILTER_LEVELS, { name: 'bench/cube-probe' });
+  drawFullscreen(renderer, material, { target });
   const out = new Float32Array(DIRECTIONS * PREFILTER_LEVELS * 4);
   renderer.readRenderTargetPixels(target, 0, 0, DIRECTIONS, PREFILTER_LEVELS, out);
   target.dispose();

@@ -1,12 +1,13 @@
 /**
  * <pbr-energy> as a person uses it: the headline numbers and every drawn curve are the TS
  * reference (read back from the SVG through its tick labels), the shaded band is the lost energy
- * 1 - E, the read-out cursor works by keyboard and pointer, bad attributes give a message, and
- * the widget is accessible. Node-side numbers are computed here from src/brdf.
+ * 1 - E, the read-out cursor works by keyboard and pointer, bad or unknown attributes give a
+ * message, `change` carries { name, value, source }, and the widget is accessible. Node-side
+ * numbers are computed here from src/brdf.
  */
 import { expect, test, type Page } from '@playwright/test';
 import { averageAlbedo, directionalAlbedo, type GeometryModel } from '../../src/brdf/index.ts';
-import type { PbrEnergy } from '../../src/widgets/pbr-energy.ts';
+import type { PbrEnergy } from '../../src/widgets/energy/element.ts';
 import { captureConsole, seriousAxeViolations } from './helpers';
 
 const PAGE = '/tests/e2e/pages/plots.html?only=energy';
@@ -182,13 +183,13 @@ test('the read-out cursor: keyboard and hover', async ({ page }) => {
   await expect(hcCell).toHaveText(directionalAlbedo(0.5, 1, HC).toFixed(3));
 });
 
-test('roughness slider: a change event and new curves', async ({ page }) => {
+test('roughness slider: a change event per accepted value, then new curves', async ({ page }) => {
   await page.goto(PAGE);
   await ready(page);
   await page.evaluate(() => {
-    const w = window as unknown as { changes: number };
-    w.changes = 0;
-    document.querySelector('#energy')!.addEventListener('change', () => w.changes++);
+    const w = window as unknown as { changes: unknown[] };
+    w.changes = [];
+    document.querySelector('#energy')!.addEventListener('change', (e) => w.changes.push((e as CustomEvent).detail));
   });
   const slider = page.locator('#energy').getByRole('slider', { name: 'Roughness', exact: true });
   await slider.focus();
@@ -197,8 +198,36 @@ test('roughness slider: a change event and new curves', async ({ page }) => {
   expect(r.roughness).toBeCloseTo(0.9, 12);
   expect(r.single.facing).toBeCloseTo(directionalAlbedo(1, r.roughness, HC), 12);
   expect(r.albedo[0].points[64].y).toBe(directionalAlbedo(1, r.roughness, { geometry: 'schlick-ggx' }));
-  expect(await page.evaluate(() => (window as unknown as { changes: number }).changes)).toBeGreaterThanOrEqual(1);
+  // The base element's change event, the same on every widget: { name, value, source } at once
+  // for every accepted value (the numbers follow once `ready` resolves).
+  const changes = await page.evaluate(() => (window as unknown as { changes: unknown[] }).changes);
+  expect(changes).toHaveLength(10);
+  for (const c of changes) expect(c).toMatchObject({ name: 'roughness', source: 'control' });
+  expect(changes.at(-1)).toEqual({ name: 'roughness', value: r.roughness, source: 'control' });
   await expect(page.locator('#energy .headline')).toContainText('roughness 0.90');
+  // An attribute fires it too.
+  await page.evaluate(() => document.querySelector('#energy')!.setAttribute('view', 'albedo'));
+  expect(await page.evaluate(() => (window as unknown as { changes: unknown[] }).changes.at(-1))).toEqual({ name: 'view', value: 'albedo', source: 'attribute' });
+});
+
+test('an unknown attribute: a visible message naming the nearest one, and one console warning', async ({ page }) => {
+  const log = captureConsole(page);
+  await page.goto(PAGE);
+  await ready(page);
+  const text = 'roughnes is not an attribute of <pbr-energy> (did you mean roughness?); ignored.';
+  await page.evaluate(() => document.querySelector('#energy')!.setAttribute('roughnes', '0.5'));
+  const box = page.locator('#energy .messages');
+  await expect(box).toBeVisible();
+  await expect(box.locator('li')).toHaveText([text]);
+  // A second value of the same attribute does not warn again.
+  await page.evaluate(() => document.querySelector('#energy')!.setAttribute('roughnes', '0.4'));
+  const r = await readout(page);
+  expect(r.roughness).toBe(1);
+  expect(r.messages).toEqual([text]);
+  expect(log.warnings.filter((w) => w.includes('roughnes'))).toEqual([`[pbr] ${text}`]);
+  await page.evaluate(() => document.querySelector('#energy')!.removeAttribute('roughnes'));
+  await expect(box).toBeHidden();
+  expect(log.errors).toEqual([]);
 });
 
 test('bad attributes: clamped or refused with a visible message; view picks a panel', async ({ page }) => {

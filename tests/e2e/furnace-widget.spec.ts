@@ -7,7 +7,7 @@
  */
 import { expect, test, type Page } from '@playwright/test';
 import { directionalAlbedo, splitSum, tableNdotV, tableRoughness, type Model } from '../../src/brdf/index.ts';
-import type { FurnaceReadout, PbrFurnace, SpherePixelValues } from '../../src/widgets/pbr-furnace.ts';
+import type { FurnaceReadout, PbrFurnace, SpherePixelValues } from '../../src/widgets/furnace/element.ts';
 import { captureConsole, contextCounts, countContexts, seriousAxeViolations, stats, waitIdle } from './helpers';
 
 const PAGE = '/tests/e2e/pages/furnace.html';

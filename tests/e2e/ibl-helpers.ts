@@ -1,6 +1,6 @@
 /** Shared steps of the <pbr-ibl> specs: open the fixture with parameters, wait, read the images. */
 import type { Page } from '@playwright/test';
-import type { ComparisonImages, IblReadout } from '../../src/widgets/pbr-ibl';
+import type { ComparisonImages, IblReadout } from '../../src/widgets/ibl/element';
 
 /** The fixture page with one <pbr-ibl id="ibl">, its attributes from `params`. */
 export async function openIbl(page: Page, params: Record<string, string | number>): Promise<void> {

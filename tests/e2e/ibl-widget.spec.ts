@@ -128,12 +128,13 @@ test('bad input is refused or clamped with a visible message, and the widget sti
   await expect(page.locator('#ibl .messages')).toContainText('environment="moon" is not one of');
   await expect(page.locator('#ibl .messages')).toContainText('roughness="2" is outside [0, 1]; clamped to 1.00');
   await expect(page.locator('#ibl .messages')).toContainText('prefilter-samples="lots" is not a number');
-  await expect(page.locator('#ibl .messages')).toContainText('enviroment: not an attribute of <pbr-ibl>');
+  await expect(page.locator('#ibl .messages')).toContainText('enviroment is not an attribute of <pbr-ibl> (did you mean environment?); ignored.');
   expect(r.params.environment).toBe('studio');
   expect(r.params.roughness).toBe(1);
   expect(r.params.prefilterSamples).toBe(128);
   expect(Number.isFinite(r.modes[0]!.rmse)).toBe(true);
   expect(log.warnings.some((w) => w.includes('roughness="2"'))).toBe(true);
+  expect(log.warnings.filter((w) => w.includes('enviroment')), 'one warning for the unknown attribute').toHaveLength(1);
   expect(log.errors).toEqual([]);
 });
 

@@ -9,7 +9,7 @@ import { readFile } from 'node:fs/promises';
 import { evaluateBrdf, resolveModel, type Material, type Model, type Vec3 } from '../../src/brdf/index.ts';
 import { hexToLinear } from '../../src/color/srgb.ts';
 import { parseCsv } from '../../src/plots/csv.ts';
-import type { PbrLobe } from '../../src/widgets/pbr-lobe.ts';
+import type { PbrLobe } from '../../src/widgets/lobe/element.ts';
 import { captureConsole, seriousAxeViolations } from './helpers';
 
 const PAGE = '/tests/e2e/pages/plots.html?only=lobe';
@@ -202,9 +202,12 @@ test.describe('the view direction handle', () => {
     await page.goto(PAGE);
     const handle = page.locator('#lobe .handle');
     await page.evaluate(() => {
-      const w = window as unknown as { changes: number };
+      const w = window as unknown as { changes: number; lastChange: unknown };
       w.changes = 0;
-      document.querySelector('#lobe')!.addEventListener('change', () => w.changes++);
+      document.querySelector('#lobe')!.addEventListener('change', (e) => {
+        w.changes++;
+        w.lastChange = (e as CustomEvent).detail;
+      });
     });
     await handle.focus();
     for (let i = 0; i < 5; i++) await handle.press('ArrowRight');
@@ -224,8 +227,10 @@ test.describe('the view direction handle', () => {
     const s = await drawn(page);
     expect(Math.atan2(s.view.x, -s.view.y) / DEG).toBeCloseTo(0, 3);
     expect(s.desc).toContain('View direction at 0.0° from the normal');
-    // One change event per key press that changed the value (the PageUp at the end did not).
+    // One change event per key press that changed the value (the PageUp at the end did not),
+    // each naming the parameter, its new value and the source (the base element's detail).
     expect(await page.evaluate(() => (window as unknown as { changes: number }).changes)).toBe(9);
+    expect(await page.evaluate(() => (window as unknown as { lastChange: unknown }).lastChange)).toEqual({ name: 'theta', value: 0, source: 'keyboard' });
   });
 
   test('dragging the handle sets theta_v to the pointer angle', async ({ page }) => {
@@ -306,6 +311,20 @@ test('bad attributes are clamped or refused with a visible message and a console
   await page.evaluate(() => document.querySelector('#lobe')!.setAttribute('roughness', '0.3'));
   await expect(messages).toHaveCount(2);
   expect(log.errors).toEqual([]);
+});
+
+test('the comparison picker sets compare and fires change with its name, value and source', async ({ page }) => {
+  await page.goto(PAGE);
+  await page.evaluate(() => {
+    const w = window as unknown as { details: unknown[] };
+    w.details = [];
+    document.querySelector('#lobe')!.addEventListener('change', (e) => w.details.push((e as CustomEvent).detail));
+  });
+  await page.locator('#lobe').getByLabel('Compare with').selectOption('fresnel:exact');
+  expect(await page.evaluate(() => document.querySelector<PbrLobe>('#lobe')!.compare)).toBe('fresnel:exact');
+  expect((await readout(page)).compare?.model).toContain('exact Fresnel');
+  expect(await page.evaluate(() => (window as unknown as { details: unknown[] }).details))
+    .toEqual([{ name: 'compare', value: 'fresnel:exact', source: 'control' }]);
 });
 
 test('Blinn-Phong comparison (lesson 2): its highlight peaks at k_s = 1 (white) on a dielectric whatever the roughness', async ({ page }) => {

@@ -5,7 +5,7 @@
  * describes its state, switches by a labelled control, is axe clean, and has a screenshot golden.
  */
 import { expect, test, type Page } from '@playwright/test';
-import type { PbrLobe, Lobe3dState } from '../../src/widgets/pbr-lobe.ts';
+import type { PbrLobe, Lobe3dState } from '../../src/widgets/lobe/element.ts';
 import { canvasPixels, captureConsole, contextCounts, countContexts, seriousAxeViolations, stats, waitIdle } from './helpers';
 
 const PAGE = '/tests/e2e/pages/plots.html?only=lobe';

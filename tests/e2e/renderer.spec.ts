@@ -58,7 +58,8 @@ test('25 compact widgets share one WebGL context and all render', async ({ page 
   for (let i = 0; i < 25; i++) hashes.add((await canvasPixels(page, `#g${i}`)).hash);
   expect(hashes.size).toBe(25);
   expect(log.errors).toEqual([]);
-  console.log(`25 widgets: ${s.frames} frames (time-sliced), drawImage incl. GPU wait ${s.blitMs.toFixed(0)} ms in total`);
+  // What src/gl/core/renderer.ts weighs its per-widget canvases by: the render against the copy.
+  console.log(`25 widgets: ${s.frames} frames (time-sliced); per widget, draw ${(s.drawMs / 25).toFixed(1)} ms, drawImage incl. GPU wait ${(s.blitMs / 25).toFixed(1)} ms`);
 });
 
 test('a widget out of view is not drawn until it scrolls in', async ({ page }) => {

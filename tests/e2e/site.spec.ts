@@ -87,6 +87,7 @@ test.describe('lessons', () => {
     }
   });
 
+  // biome-ignore lint/correctness/noEmptyPattern: Playwright's signature for a test that uses no fixture
   test('prev/next follow `order` and skip drafts', ({}, testInfo) => {
     const dir = testInfo.outputPath('lessons');
     mkdirSync(dir, { recursive: true });
@@ -114,6 +115,7 @@ test.describe('lessons', () => {
 test.describe('vite build', () => {
   test.setTimeout(180_000);
 
+  // biome-ignore lint/correctness/noEmptyPattern: Playwright's signature for a test that uses no fixture
   test('emits one HTML page per lesson with typeset math, and the index lists them', async ({}, testInfo) => {
     const outDir = testInfo.outputPath('dist');
     await build({ root: ROOT, logLevel: 'error', build: { outDir, emptyOutDir: true } });
@@ -128,6 +130,7 @@ test.describe('vite build', () => {
     expect(assets.some((a) => a.startsWith('KaTeX_Main-Regular'))).toBe(true);
   });
 
+  // biome-ignore lint/correctness/noEmptyPattern: Playwright's signature for a test that uses no fixture
   test('a lesson importing a missing file fails the build, naming the lesson and line', async ({}, testInfo) => {
     const rel = path.relative(ROOT, testInfo.outputPath('broken-lessons'));
     const dir = path.join(ROOT, rel);

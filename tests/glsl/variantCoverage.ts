@@ -7,37 +7,22 @@
  * pairs (a debug view with a term switch, a mistake with a model), which pairwise covers.
  */
 import type { MaterialVariant } from '../../src/gl/material/variants';
-import { DEBUG_VIEWS, NORMAL_MAP_MODES, PRECISIONS, SHADINGS, SURFACES, makeVariant, variantKey } from '../../src/gl/material/variants';
+import { PRECISIONS, SHADINGS, VARIANT_ROWS, makeVariant, rowValues, variantKey } from '../../src/gl/material/variants';
 import { DIFFUSE_MODELS, FRESNEL_MODELS, GEOMETRY_MODELS } from '../../src/brdf/index';
 
-type Setter = (v: MaterialVariant, value: unknown) => void;
 interface Dimension {
   name: string;
   values: readonly unknown[];
-  set: Setter;
+  set: (v: MaterialVariant, value: unknown) => void;
 }
 
 const bool = [false, true] as const;
-export const DIMENSIONS: readonly Dimension[] = [
-  { name: 'geometry', values: GEOMETRY_MODELS, set: (v, x) => (v.geometry = x as MaterialVariant['geometry']) },
-  { name: 'fresnel', values: FRESNEL_MODELS, set: (v, x) => (v.fresnel = x as MaterialVariant['fresnel']) },
-  { name: 'diffuse', values: DIFFUSE_MODELS, set: (v, x) => (v.diffuse = x as MaterialVariant['diffuse']) },
-  { name: 'multiScatter', values: bool, set: (v, x) => (v.multiScatter = x as boolean) },
-  { name: 'terms.D', values: bool, set: (v, x) => (v.terms.D = x as boolean) },
-  { name: 'terms.G', values: bool, set: (v, x) => (v.terms.G = x as boolean) },
-  { name: 'terms.F', values: bool, set: (v, x) => (v.terms.F = x as boolean) },
-  { name: 'terms.diffuse', values: bool, set: (v, x) => (v.terms.diffuse = x as boolean) },
-  { name: 'terms.specular', values: bool, set: (v, x) => (v.terms.specular = x as boolean) },
-  { name: 'debugView', values: DEBUG_VIEWS, set: (v, x) => (v.debugView = x as MaterialVariant['debugView']) },
-  { name: 'shading', values: SHADINGS, set: (v, x) => (v.shading = x as MaterialVariant['shading']) },
-  { name: 'precision', values: PRECISIONS, set: (v, x) => (v.precision = x as MaterialVariant['precision']) },
-  { name: 'mistakes.linearRoughness', values: bool, set: (v, x) => (v.mistakes.linearRoughness = x as boolean) },
-  { name: 'mistakes.noFresnel', values: bool, set: (v, x) => (v.mistakes.noFresnel = x as boolean) },
-  { name: 'mistakes.zeroF0', values: bool, set: (v, x) => (v.mistakes.zeroF0 = x as boolean) },
-  { name: 'mistakes.bakedLighting', values: bool, set: (v, x) => (v.mistakes.bakedLighting = x as boolean) },
-  { name: 'mistakes.normalMap', values: NORMAL_MAP_MODES, set: (v, x) => (v.mistakes.normalMap = x as MaterialVariant['mistakes']['normalMap']) },
-  { name: 'surface', values: SURFACES, set: (v, x) => (v.surface = x as MaterialVariant['surface']) },
-];
+/** One dimension per row of the variant table (src/state/material.ts VARIANT_TABLE): a new row is covered with no edit here. */
+export const DIMENSIONS: readonly Dimension[] = VARIANT_ROWS.map((row) => ({
+  name: row.param.name,
+  values: rowValues(row),
+  set: (v, x) => ((v as unknown as Record<string, unknown>)[row.param.name] = x),
+}));
 
 /** Greedy pairwise covering (AETG-style, deterministic): rows of value indices, one per dimension. */
 export function pairwiseRows(sizes: readonly number[]): number[][] {
@@ -77,7 +62,9 @@ export function pairwiseRows(sizes: readonly number[]): number[][] {
 
 function variantOfRow(row: readonly number[]): MaterialVariant {
   const v = makeVariant();
-  DIMENSIONS.forEach((d, i) => d.set(v, d.values[row[i]!]));
+  DIMENSIONS.forEach((d, i) => {
+    d.set(v, d.values[row[i]!]);
+  });
   return v;
 }
 

@@ -5,7 +5,7 @@
  */
 import type { Material, ResolvedModel, Vec3 } from '../../src/brdf/index';
 // Not from src/brdf/index: Node-side spec code imports only modules without data files.
-import { mulberry32 } from '../../src/brdf/integrate/hammersley';
+import { mulberry32 } from '../../src/brdf/integrate/random';
 import type { ProbeInput } from './probe';
 
 export type Category = 'generic' | 'grazing' | 'near-peak' | 'edges';

@@ -1,5 +1,5 @@
 /**
- * The split-sum DFG LUT rendered by shaders/ibl/dfgLut.frag (GGX importance sampling, NDF or
+ * The split-sum DFG LUT rendered by shaders/lut/dfgLut.frag (GGX importance sampling, NDF or
  * VNDF at Hammersley points, or the clipped VNDF product rule; evaluation count as a define) at
  * the TS table's nodes i / (N - 1), read back as floats and compared with the TS reference: splitSum (deterministic quadrature, the truth) for the Monte
  * Carlo error, and splitSumMonteCarlo / splitSumClipped with the same points (the TS twins of the
@@ -11,7 +11,8 @@ import type { GeometryModel } from '../../src/brdf/index';
 // The reference runs in the page (brdfProbe.referenceSplitSum); Node imports only what has no
 // data files (the dominant-direction correlation needs none).
 import { GEOMETRY_MODELS } from '../../src/brdf/models';
-import { alphaFromRoughness, tableNdotV, tableRoughness } from '../../src/brdf/integrate/splitSum';
+import { alphaFromRoughness } from '../../src/brdf/roughness';
+import { tableNdotV, tableRoughness } from '../../src/brdf/integrate/lutCoords';
 import type { LutResult } from './probe';
 import { useSerialProbePage } from './compare';
 import { DFG_LUT_STRATEGIES, type DfgLutStrategy } from '../../src/gl/lut/defines';

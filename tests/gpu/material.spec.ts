@@ -1,6 +1,6 @@
 /**
  * Screenshot goldens of the site's material program (three.js + src/gl/material/programs.ts) at fixed
- * parameters (tests/gpu/material.ts SCENE_UNIFORMS): every model, every single-term debug view,
+ * parameters (tests/gpu/material.ts SCENE_VIEWS): every model, every single-term debug view,
  * Blinn-Phong, mediump, each lesson mistake, the plane surface.
  *
  * Tolerance: per-pixel colour threshold 0.05 (Playwright's YIQ metric, about 10 levels of
@@ -26,24 +26,24 @@ const MAX_DIFF_PIXELS = Math.ceil(MAX_DIFF_PIXEL_RATIO * WIDTH * HEIGHT);
 const THRESHOLD = 0.05;
 const LUMA_STEP = Math.sqrt(35215 * THRESHOLD * THRESHOLD) / Math.sqrt(0.5053 * 0.5053 + 0.299 * 0.299 + 0.1957 * 0.1957) / 2;
 
-type PartialVariant = Partial<Omit<MaterialVariant, 'terms' | 'mistakes'>> & { terms?: Partial<MaterialVariant['terms']>; mistakes?: Partial<MaterialVariant['mistakes']> };
+type PartialVariant = Partial<MaterialVariant>;
 
 const modelName = (m: ResolvedModel) => `model-${m.geometry}-${m.fresnel}-${m.diffuse}${m.multiScatter ? '-ms' : ''}`;
 
 type Case = [name: string, variant: PartialVariant, uniforms?: Record<string, unknown>];
 const CASES: Case[] = [
   ...allModels().map((m): Case => [modelName(m), { ...m }]),
-  ...(['D', 'G', 'F', 'diffuse', 'specular'] as const).map((t): Case => [`debug-${t}`, { debugView: t }]),
+  ...(['D', 'G', 'F', 'diffuse', 'specular'] as const).map((t): Case => [`debug-${t}`, { view: t }]),
   ['blinn-phong', { shading: 'blinn-phong' }],
   // SwiftShader runs mediump at fp32, so what differs is the roughness floor (0.089 vs 0.01).
   ['mediump-low-roughness', { precision: 'mediump' }, { roughness: 0.03 }],
-  ['terms-no-G', { terms: { G: false } }],
-  ['mistake-linear-roughness', { mistakes: { linearRoughness: true } }],
-  ['mistake-no-fresnel', { mistakes: { noFresnel: true } }],
-  ['mistake-zero-f0', { mistakes: { zeroF0: true } }],
-  ['mistake-baked-lighting', { mistakes: { bakedLighting: true } }],
-  ['normal-map-tangent', { mistakes: { normalMap: 'tangent' } }],
-  ['normal-map-wrong-space', { mistakes: { normalMap: 'wrong-space' } }],
+  ['terms-no-G', { termG: false }],
+  ['mistake-linear-roughness', { mistakeLinearRoughness: true }],
+  ['mistake-no-fresnel', { mistakeNoFresnel: true }],
+  ['mistake-zero-f0', { mistakeZeroF0: true }],
+  ['mistake-baked-lighting', { mistakeBakedLighting: true }],
+  ['normal-map-tangent', { normalMap: 'tangent' }],
+  ['normal-map-wrong-space', { normalMap: 'wrong-space' }],
   ['plane', { surface: 'plane' }],
 ];
 
@@ -122,7 +122,7 @@ test('baked lighting ignores the light direction; a normal map follows it', asyn
   const decode = (c: number) => (c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4); // IEC 61966-2-1
   const green = (px: Uint8Array) => Float64Array.from({ length: px.length / 4 }, (_, k) => decode(px[4 * k + 1]! / 255));
   const image = async (variant: PartialVariant, x: number) => {
-    await render({ ...variant, terms: { specular: false } }, uniforms(x));
+    await render({ ...variant, termSpecular: false }, uniforms(x));
     return green(await pixels());
   };
   const [flatL, flatR] = [await image({}, -1), await image({}, 1)];
@@ -133,8 +133,8 @@ test('baked lighting ignores the light direction; a normal map follows it', asyn
     const mean = (f: (k: number) => number) => lit.reduce((s, k) => s + f(k), 0) / lit.length;
     return mean((k) => Math.abs(a[k]! - b[k]!)) / mean((k) => Math.abs(a[k]! - 1));
   };
-  const baked = await moved({ mistakes: { bakedLighting: true } });
-  const mapped = await moved({ mistakes: { normalMap: 'tangent' } });
+  const baked = await moved({ mistakeBakedLighting: true });
+  const mapped = await moved({ normalMap: 'tangent' });
   console.log(`pattern change when the light moves left to right (relative): baked lighting ${baked.toFixed(3)}, normal map ${mapped.toFixed(3)}; ${lit.length} pixels`);
   expect(lit.length).toBeGreaterThan(5000);
   // 0.1: the baked factor is identical under both lights and only 8-bit rounding separates the two

@@ -1,15 +1,22 @@
 /**
  * The site's material program (src/gl/material/programs.ts: getMaterialProgram + setMaterialUniforms,
  * shaders/material.vert + material.frag) on a sphere or plane through THREE.WebGLRenderer, for
- * the screenshot goldens in tests/gpu/material.spec.ts.
+ * the screenshot goldens in tests/gpu/material.spec.ts. The development check of uniform names
+ * (src/gl/core/uniforms.ts) runs after every draw, as on the site.
  *
  *   materialPage.render(variant?: partial MaterialVariant, uniforms?: partial MaterialUniforms)
  *     -> { errors, programs (three's live programs), cached (materials built) }
  *   materialPage.pixels() -> RGBA bytes of the canvas, bottom row first, base64
+ *   materialPage.drift() -> draws a program whose declaration drifted from its GLSL (one name
+ *     renamed in GLSL only, one declared in TS only), for tests/gpu/uniforms.spec.ts
  */
 import * as THREE from 'three';
 import type { MaterialUniforms } from '../../src/gl/material/programs';
-import { cachedMaterialCount, getMaterialProgram, installShaderErrorReporting, setMaterialUniforms } from '../../src/gl/material/programs';
+import { drawFullscreen } from '../../src/gl/core/fullscreenPass';
+import { createProgram, installShaderErrorReporting } from '../../src/gl/core/programs';
+import { buildShader, SHADER_FILES } from '../../src/gl/core/shaderLoader';
+import { checkUniformsAfterRender, defineUniforms, float } from '../../src/gl/core/uniforms';
+import { cachedMaterialCount, getMaterialProgram, setMaterialUniforms } from '../../src/gl/material/programs';
 import type { MaterialVariant } from '../../src/gl/material/variants';
 import { makeVariant } from '../../src/gl/material/variants';
 
@@ -45,6 +52,7 @@ camera.lookAt(0, 0, 0);
 const sphere = new THREE.SphereGeometry(1, 96, 48);
 const plane = new THREE.PlaneGeometry(2.6, 2.6);
 const mesh = new THREE.Mesh<THREE.BufferGeometry, THREE.Material>(sphere);
+checkUniformsAfterRender(mesh);
 const scene = new THREE.Scene();
 scene.add(mesh);
 
@@ -82,7 +90,24 @@ function pixels(): string {
   return btoa(binary);
 }
 
-const api = { render, pixels };
+/** A fullscreen program declared with uKept and uOldName, whose GLSL has uKept and uRenamed. */
+function drift(): void {
+  const files = {
+    ...SHADER_FILES,
+    'test/drift.frag': 'uniform float uKept;\nuniform float uRenamed;\nout highp vec4 c;\nvoid main() { c = vec4(uKept + uRenamed); }\n',
+  };
+  const program = createProgram('uniform-drift test', {
+    vertex: buildShader('fullscreen.vert', { stage: 'vertex', files }),
+    fragment: buildShader('test/drift.frag', { stage: 'fragment', files }),
+    uniforms: defineUniforms({ uKept: float(), uOldName: float() }),
+    pass: true,
+  });
+  renderer.setViewport(0, 0, canvas.width, canvas.height);
+  drawFullscreen(renderer, program.material, { target: null });
+  drawFullscreen(renderer, program.material, { target: null }); // once per program: no second report
+}
+
+const api = { render, pixels, drift };
 declare global {
   interface Window {
     materialPage: typeof api;

@@ -10,7 +10,7 @@
  *   brdfProbe.evaluateTerms(inputs, model?, precision?, switches?) -> the same plus valid, D, G,
  *     V, F, NdotH; `switches` turns the lessons' term switches and mistakes on.
  *   brdfProbe.splitSumLut({ size, samples, strategy, geometry }) -> (scale, bias) table from
- *     shaders/ibl/dfgLut.frag, row j = roughness node, column i = n.v node.
+ *     shaders/lut/dfgLut.frag, row j = roughness node, column i = n.v node.
  *   brdfProbe.compileFailure(...) -> the error message a broken shader produces (line mapping).
  *   brdfProbe.referenceTerms(inputs, model?) / referenceSplitSum(...) -> the TS reference, run
  *     here in the page (Vite bundles src/brdf with its data files), so a spec compares GPU and TS
@@ -21,7 +21,8 @@ import type { GeometryModel, Material, Model, SamplingStrategy, Vec3 } from '../
 import { dominantDirectionMix, evaluateBlinnPhong, evaluateTerms, resolveModel, splitSum, splitSumMonteCarlo, tableNdotV, tableRoughness } from '../../src/brdf/index';
 import { createEnergyTexture } from '../../src/gl/material/energyTexture';
 import { linkProgram } from '../../src/gl/core/shaderLoader';
-import { buildMaterialShaders, installShaderErrorReporting } from '../../src/gl/material/programs';
+import { installShaderErrorReporting } from '../../src/gl/core/programs';
+import { buildMaterialShaders } from '../../src/gl/material/programs';
 import { makeVariant, type VariantPrecision } from '../../src/gl/material/variants';
 import { buildDfgLutShaders, buildProbeShaders, type DfgLutOptions, type ProbeProgramSources, type ProbeSwitches } from './probePrograms';
 
@@ -105,7 +106,9 @@ class Probe {
     const targets = Array.from({ length: count }, () => this.floatTexture(width, height, null));
     const fbo = gl.createFramebuffer();
     gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
-    targets.forEach((t, k) => gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0 + k, gl.TEXTURE_2D, t, 0));
+    targets.forEach((t, k) => {
+      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0 + k, gl.TEXTURE_2D, t, 0);
+    });
     gl.drawBuffers(targets.map((_, k) => gl.COLOR_ATTACHMENT0 + k));
     const status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
     if (status !== gl.FRAMEBUFFER_COMPLETE) throw new Error(`float framebuffer incomplete: 0x${status.toString(16)}`);
@@ -123,7 +126,7 @@ class Probe {
     });
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     gl.deleteFramebuffer(fbo);
-    targets.forEach((t) => gl.deleteTexture(t));
+    for (const t of targets) gl.deleteTexture(t);
     const error = gl.getError();
     if (error !== gl.NO_ERROR) throw new Error(`WebGL error 0x${error.toString(16)}`);
     return out;

@@ -10,11 +10,9 @@ import type { MaterialVariant, VariantPrecision } from '../../src/gl/material/va
 import { makeVariant, variantBuildOptions, variantFromModel, variantKey } from '../../src/gl/material/variants';
 
 /** Lesson switches a probe may turn (everything else of the variant is the model's). */
-export interface ProbeSwitches {
-  shading?: MaterialVariant['shading'];
-  terms?: Partial<MaterialVariant['terms']>;
-  mistakes?: Partial<Omit<MaterialVariant['mistakes'], 'normalMap'>>;
-}
+export type ProbeSwitches = Partial<Pick<MaterialVariant,
+  'shading' | 'termD' | 'termG' | 'termF' | 'termDiffuse' | 'termSpecular'
+  | 'mistakeLinearRoughness' | 'mistakeNoFresnel' | 'mistakeZeroF0' | 'mistakeBakedLighting'>>;
 
 export interface ProbeProgramSources {
   key: string;
@@ -28,7 +26,7 @@ export interface ProbeProgramSources {
  * the define set the site compiles. `switches` turns lesson switches (terms, mistakes) on top.
  */
 export function buildProbeShaders(model: Model = {}, precision: VariantPrecision = 'highp', switches: ProbeSwitches = {}): ProbeProgramSources {
-  const variant = variantFromModel(model, makeVariant({ precision, shading: switches.shading ?? 'cook-torrance', terms: switches.terms, mistakes: switches.mistakes }));
+  const variant = variantFromModel(model, makeVariant({ ...switches, precision }));
   const { defines } = variantBuildOptions(variant);
   return {
     key: variantKey(variant),
@@ -52,6 +50,6 @@ export function buildDfgLutShaders(o: DfgLutOptions): ProbeProgramSources {
   return {
     key: `dfg/${o.geometry}/${o.strategy}/${o.samples}/${o.size}/${o.dominantDirection !== false}`,
     vertex: buildShader('fullscreen.vert', { stage: 'vertex' }),
-    fragment: buildShader('ibl/dfgLut.frag', { stage: 'fragment', defines: dfgLutDefines(o) }),
+    fragment: buildShader('lut/dfgLut.frag', { stage: 'fragment', defines: dfgLutDefines(o) }),
   };
 }

@@ -1,7 +1,7 @@
 /**
  * A GLSL compile error in the browser names the original shader file and line, through both
  * paths the project compiles with: raw WebGL2 (src/gl/core/shaderLoader.ts compileShader, used by the
- * probe and LUT programs) and three.js (src/gl/material/programs.ts installShaderErrorReporting, used by
+ * probe and LUT programs) and three.js (src/gl/core/programs.ts installShaderErrorReporting, used by
  * the site's materials, where three.js prepends its own lines). The errors are injected through
  * variant defines, so the shader files stay valid.
  */
@@ -26,7 +26,7 @@ const CASES: { what: string; defines: Record<string, string>; at: () => string }
   {
     what: 'an error in an included file',
     defines: { BRDF_TERM_D: '1.5.2' },
-    at: () => `shaders/brdf/evaluateBrdf.glsl:${lineOf('brdf/evaluateBrdf.glsl', '#if !BRDF_TERM_D')}:`,
+    at: () => `shaders/lesson/terms.glsl:${lineOf('lesson/terms.glsl', '#if !BRDF_TERM_D')}:`,
   },
 ];
 

@@ -20,15 +20,15 @@ const lambert = (input: ProbeInput, F: Vec3): Vec3 => map3((c) => (1 - F[c]!) * 
 
 type Expect = (t: ReferenceTerms, input: ProbeInput) => { diffuse: Vec3; specular: Vec3 };
 const CASES: [string, ProbeSwitches, Expect][] = [
-  ['D off: specular = V F', { terms: { D: false } }, (t) => ({ diffuse: t.diffuse, specular: map3((c) => t.V * t.F[c]!) })],
-  ['G off: V = 1 / (4 n.v n.l)', { terms: { G: false } }, (t) => ({ diffuse: t.diffuse, specular: map3((c) => (t.D * t.F[c]!) / (4 * t.NdotV * t.NdotL)) })],
-  ['F off: specular = D V, diffuse without (1 - F)', { terms: { F: false } }, (t, i) => ({ diffuse: lambert(i, [0, 0, 0]), specular: map3(() => t.D * t.V) })],
-  ['diffuse off', { terms: { diffuse: false } }, (t) => ({ diffuse: [0, 0, 0], specular: t.specular })],
-  ['specular off', { terms: { specular: false } }, (t) => ({ diffuse: t.diffuse, specular: [0, 0, 0] })],
-  ['mistake noFresnel: F = F0', { mistakes: { noFresnel: true } }, (t, i) => ({ diffuse: lambert(i, t.F0), specular: map3((c) => t.D * t.V * t.F0[c]!) })],
+  ['D off: specular = V F', { termD: false }, (t) => ({ diffuse: t.diffuse, specular: map3((c) => t.V * t.F[c]!) })],
+  ['G off: V = 1 / (4 n.v n.l)', { termG: false }, (t) => ({ diffuse: t.diffuse, specular: map3((c) => (t.D * t.F[c]!) / (4 * t.NdotV * t.NdotL)) })],
+  ['F off: specular = D V, diffuse without (1 - F)', { termF: false }, (t, i) => ({ diffuse: lambert(i, [0, 0, 0]), specular: map3(() => t.D * t.V) })],
+  ['diffuse off', { termDiffuse: false }, (t) => ({ diffuse: [0, 0, 0], specular: t.specular })],
+  ['specular off', { termSpecular: false }, (t) => ({ diffuse: t.diffuse, specular: [0, 0, 0] })],
+  ['mistake noFresnel: F = F0', { mistakeNoFresnel: true }, (t, i) => ({ diffuse: lambert(i, t.F0), specular: map3((c) => t.D * t.V * t.F0[c]!) })],
   [
     'mistake zeroF0: F0 = albedo metallic',
-    { mistakes: { zeroF0: true } },
+    { mistakeZeroF0: true },
     (t, i) => {
       const F = map3((c) => F_Schlick(t.VdotH, i.material.albedo[c]! * i.material.metallic, 1));
       return { diffuse: lambert(i, F), specular: map3((c) => t.D * t.V * F[c]!) };
@@ -62,7 +62,7 @@ for (const [name, switches, expected] of CASES)
 
 test('mistake linearRoughness: alpha = roughness, i.e. the reference at sqrt(roughness)', async () => {
   const xs = inputs();
-  const gpu = await run(xs, { mistakes: { linearRoughness: true } });
+  const gpu = await run(xs, { mistakeLinearRoughness: true });
   const shifted = xs.map((x) => ({ ...x, material: { ...x.material, roughness: Math.sqrt(Math.max(x.material.roughness, MIN_ROUGHNESS)) } }));
   const ref = await page().evaluate((i) => window.brdfProbe.referenceTerms(i, {}), shifted);
   const worst = new WorstTracker<ProbeInput>();

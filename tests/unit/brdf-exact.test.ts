@@ -5,15 +5,15 @@
 import { describe, expect, test } from 'vitest';
 import type { Vec3 } from '../../src/brdf/index';
 import {
-  GEOMETRY_MODELS, evaluateBrdf, fresnelDielectric, F_Schlick, splitSum, splitSumMonteCarlo, alphaFromRoughness,
-  Lambda_GGX, energyTable, lookupEnergy, lookupEnergyLost, directionalAlbedo, integrate1D, specularF0,
+  GEOMETRY_MODELS, evaluateBrdf, F_Dielectric, F_Schlick, splitSum, splitSumMonteCarlo, alphaFromRoughness,
+  Lambda_GGX, energyTable, lookupEnergy, lookupEnergyLost, directionalAlbedo, specularF0,
   sampleUniformHemisphere, pdfUniformHemisphere, sampleCosineHemisphere, pdfCosineHemisphere, sampleGGX_NDF, pdfGGX_NDF,
   sampleGGX_VNDF, pdfGGX_VNDF, hammersley, splitSumTable, tableNdotV, tableRoughness, MIN_ROUGHNESS,
-  shininessFromRoughness, BlinnPhong, energyMu, splitSumClipped, dominantDirectionMix,
+  shininessFromRoughness, BlinnPhong, energyMu, splitSumClipped, dominantDirectionMix, dfgLookup,
 } from '../../src/brdf/index';
 import { visibleRayEnd } from '../../src/brdf/integrate/splitSum';
 import { SPLIT_SUM_HORIZON_STEPS } from '../../src/brdf/constants';
-import { N, WHITE_METAL, dir, pathTracerGGX, randomUpper, relErr, seeded, albedoByHalfVectors } from './helpers';
+import { N, WHITE_METAL, dir, integrateCC, pathTracerGGX, randomUpper, relErr, seeded, albedoByHalfVectors } from './helpers';
 
 const rand = seeded(2024);
 
@@ -75,9 +75,9 @@ describe('Fresnel', () => {
       expect(F_Schlick(0, f0)).toBe(1);
     }
   });
-  test('exact: fresnelDielectric(1, 1.5) = 0.04, grazing = 1', () => {
-    expect(fresnelDielectric(1, 1.5)).toBeCloseTo(0.04, 15);
-    expect(fresnelDielectric(0, 1.5)).toBe(1);
+  test('exact: F_Dielectric(1, 1.5) = 0.04, grazing = 1', () => {
+    expect(F_Dielectric(1, 1.5)).toBeCloseTo(0.04, 15);
+    expect(F_Dielectric(0, 1.5)).toBe(1);
   });
   test('exact Fresnel within 1e-6 of the angle form of the Fresnel equations (Born and Wolf 1.5.2)', () => {
     // R_s = (sin(ti - tt) / sin(ti + tt))^2, R_p = (tan(ti - tt) / tan(ti + tt))^2, averaged.
@@ -90,14 +90,14 @@ describe('Fresnel', () => {
         const rp = (Math.tan(ti - tt) / Math.tan(ti + tt)) ** 2;
         return (rs + rp) / 2;
       })();
-      expect(Math.abs(fresnelDielectric(Math.cos(ti), eta) - expected)).toBeLessThan(1e-6);
+      expect(Math.abs(F_Dielectric(Math.cos(ti), eta) - expected)).toBeLessThan(1e-6);
     }
   });
   test('Schlick vs exact for eta = 1.5: within the known bound (about +0.036 near 85 deg)', () => {
     let worst = 0, at = 0;
     for (let i = 0; i <= 9000; i++) {
       const t = (i / 9000) * (Math.PI / 2);
-      const d = F_Schlick(Math.cos(t), 0.04) - fresnelDielectric(Math.cos(t), 1.5);
+      const d = F_Schlick(Math.cos(t), 0.04) - F_Dielectric(Math.cos(t), 1.5);
       if (Math.abs(d) > Math.abs(worst)) { worst = d; at = (t * 180) / Math.PI; }
     }
     expect(worst).toBeGreaterThan(0.03);
@@ -109,8 +109,10 @@ describe('Fresnel', () => {
 
 describe('split-sum against high-precision integration', () => {
   test.each(GEOMETRY_MODELS)('%s: within 1e-4 of a brute-force integral of the BRDF', (geometry) => {
-    // The brute-force integrator (half vectors, horizon by bisection, 256 phi x clustered Gauss)
-    // converges to ~1e-6 on these points, so 1e-4 tests splitSum, not the integrator.
+    // The brute-force integrator (albedoByHalfVectors, tests/unit/helpers.ts: half vectors, the
+    // horizon in closed form, 128 phi x clustered Clenshaw-Curtis) agrees with src's
+    // directionalReflectance at 4x its resolution to ~1e-8 on these points, so 1e-4 tests
+    // splitSum, not the integrator.
     for (const r of [0.01, 0.1, 0.4, 1]) for (const mu of [0.01, 0.1, 0.5, 1]) {
       const alpha = alphaFromRoughness(r);
       const v = dir(mu, 0);
@@ -167,9 +169,9 @@ describe('split-sum against high-precision integration', () => {
     expect(rays).toBe(8 * 6 * 24);
   });
 
-  // The bar for the LUT generator, in float64: 2e-3 at 256 evaluations, better at more.
-  // On a 12 x 12 grid of (n.v, roughness) from grazing to 1; the GPU twin is held to the same
-  // bar on the 32^2 table by tests/gpu/lut.spec.ts.
+  // The bar for the LUT generator (MAX_ERROR at MAX_ERROR_AT in tests/gpu/lut.spec.ts, which
+  // holds the GPU twin to it on the 32^2 table), in float64: 2e-3 at 256 evaluations, better at
+  // more. On a 12 x 12 grid of (n.v, roughness) from grazing to 1.
   test.each(GEOMETRY_MODELS)('%s: the clipped VNDF product rule is within 2e-3 of the quadrature at 256 points, and converges', (geometry) => {
     const worst = (samples: number) => {
       let max = 0;
@@ -259,6 +261,21 @@ describe('split-sum against high-precision integration', () => {
     expect(t[(3 * 4 + 3) * 2]).toBe(s.scale);
     expect(t[(3 * 4 + 3) * 2 + 1]).toBe(s.bias);
   });
+
+  test('dfgLookup reads the nodes at the nodes (edges included) and interpolates bilinearly between them', () => {
+    const t = splitSumTable(4, { strategy: 'quadrature' });
+    const node = (i: number, j: number) => [t[(j * 4 + i) * 2]!, t[(j * 4 + i) * 2 + 1]!];
+    expect(dfgLookup(t, 4, 1, 1)).toEqual(node(3, 3));
+    expect(dfgLookup(t, 4, 0, 0)).toEqual(node(0, 0));
+    expect(dfgLookup(t, 4, -1, 2)).toEqual(node(0, 3)); // clamped to the edges
+    expect(dfgLookup(t, 4, 1 / 3, 2 / 3)).toEqual(node(1, 2));
+    // Halfway between four nodes: their mean (a bilinear filter's weights 1/4 each).
+    const mid = dfgLookup(t, 4, 0.5, 0.5);
+    for (let c = 0; c < 2; c++) {
+      const mean = (node(1, 1)[c]! + node(2, 1)[c]! + node(1, 2)[c]! + node(2, 2)[c]!) / 4;
+      expect(Math.abs(mid[c]! - mean)).toBeLessThan(1e-15);
+    }
+  });
 });
 
 describe('energy table (multi-scatter compensation)', () => {
@@ -272,11 +289,11 @@ describe('energy table (multi-scatter compensation)', () => {
     const table = energyTable('smith-height-correlated');
     for (const r of [0.01, 0.2, 0.55, 1]) {
       const alpha = alphaFromRoughness(r);
-      // Gauss panels between the table's nodes (where the interpolant has kinks): each panel's
-      // integrand is smooth, so 32 nodes converge to ~1e-12.
+      // Clenshaw-Curtis panels between the table's nodes (where the interpolant has kinks): each
+      // panel's integrand is smooth, so 33 points converge to ~1e-12.
       const edges = Array.from({ length: table.size }, (_, i) => energyMu(i / (table.size - 1), alpha));
       let numeric = 0;
-      for (let k = 0; k + 1 < edges.length; k++) numeric += integrate1D((mu) => 2 * (1 - lookupEnergy(table, mu, r)) * mu, edges[k]!, edges[k + 1]!, 32);
+      for (let k = 0; k + 1 < edges.length; k++) numeric += integrateCC((mu) => 2 * (1 - lookupEnergy(table, mu, r)) * mu, edges[k]!, edges[k + 1]!);
       // 1e-6 relative, or 1e-10 absolute where 1 - E_avg is ~1e-6 (r = 0.01) and both sides
       // carry float64 cancellation of 1 - E with E = 1 - 1e-6.
       expect(Math.abs(lookupEnergyLost(table, r) - numeric)).toBeLessThan(Math.max(1e-10, 1e-6 * numeric));
@@ -294,9 +311,9 @@ describe('samplers: pdfs integrate to 1 and samples follow them (chi-square)', (
     ['GGX VNDF (alpha 0.8, v = n)', (u) => sampleGGX_VNDF([0, 0, 1], u, 0.8), (h) => pdfGGX_VNDF([0, 0, 1], h, 0.8)],
   ];
   const MU_BINS = 16, PHI_BINS = 8;
-  /** pdf integrated over one (cos theta, phi) bin by 8 x 8 Gauss. */
+  /** pdf integrated over one (cos theta, phi) bin by 9 x 9 Clenshaw-Curtis. */
   function binProbability(pdf: (w: Vec3) => number, i: number, j: number): number {
-    return integrate1D((mu) => integrate1D((phi) => pdf(dir(mu, phi)), (2 * Math.PI * j) / PHI_BINS, (2 * Math.PI * (j + 1)) / PHI_BINS, 8), i / MU_BINS, (i + 1) / MU_BINS, 8);
+    return integrateCC((mu) => integrateCC((phi) => pdf(dir(mu, phi)), (2 * Math.PI * j) / PHI_BINS, (2 * Math.PI * (j + 1)) / PHI_BINS, 8), i / MU_BINS, (i + 1) / MU_BINS, 8);
   }
   test.each(cases)('%s', (_, sample, pdf) => {
     let total = 0;
@@ -343,7 +360,10 @@ describe('Blinn-Phong (for the energy lesson)', () => {
     // Directional albedo of (n.h)^s at normal incidence, over l: > 1 for s < ~17, so lesson 2 can
     // show a highlight brighter than white. Computed here by quadrature, not quoted.
     const s = shininessFromRoughness(0.7);
-    const albedo = albedoByHalfVectors((vv, l) => BlinnPhong(normalize3([vv[0] + l[0], vv[1] + l[1], vv[2] + l[2]])[2], s), [0, 0, 1], 0.5, 64);
+    const albedo = albedoByHalfVectors((vv, l) => {
+      const h = normalize3([vv[0] + l[0], vv[1] + l[1], vv[2] + l[2]]);
+      return BlinnPhong(h[2], h[0] * h[0] + h[1] * h[1], s);
+    }, [0, 0, 1], 0.5, 64);
     expect(albedo).toBeGreaterThan(1);
     expect(shininessFromRoughness(1)).toBe(0);
   });

@@ -9,12 +9,12 @@ import {
   D_GGX, G_BY_MODEL, GEOMETRY_MODELS, allModels, directionalAlbedo, evaluateBrdf, evaluateTerms,
   G_SchlickGGX, G_SmithSeparable, splitSum, alphaFromRoughness, MIN_ROUGHNESS,
 } from '../../src/brdf/index';
-import { N, WHITE_METAL, albedoByHalfVectors, dir, integrateHalfVectors, randomUpper, relErr, seeded } from './helpers';
+import { N, WHITE_METAL, albedoByHalfVectors, dir, integrateCC, integrateHalfVectors, randomUpper, relErr, seeded } from './helpers';
 
 const ROUGHNESSES = [0.01, 0.02, 0.05, 0.1, 0.25, 0.5, 0.75, 1];
 
 describe('D: GGX is a normalised distribution of normals', () => {
-  // integral D(h) (n.h) dω_h = 1 (Walter et al. 2007, eq. 4). Gauss panels on the GGX width
+  // integral D(h) (n.h) dω_h = 1 (Walter et al. 2007, eq. 4). Clenshaw-Curtis panels on the GGX width
   // converge to ~1e-10 here; 1e-7 leaves room without hiding a wrong constant (pi is 1e0 off).
   test.each(ROUGHNESSES)('roughness %f', (r) => {
     const alpha = alphaFromRoughness(r);
@@ -93,7 +93,8 @@ describe('energy: the specular albedo with F = 1', () => {
 
   test.each(GEOMETRY_MODELS)('%s: brute-force integration of evaluateBrdf equals directionalAlbedo', (geometry) => {
     // Independent path: the BRDF itself integrated over half vectors (not the split-sum code).
-    // Both integrators are converged to ~1e-6; 1e-4 is the accuracy the API promises.
+    // Both integrators are converged to ~1e-5; 1e-4 is the accuracy README.md states for
+    // splitSum / directionalAlbedo ("within 1e-4 of brute force").
     for (const r of [0.05, 0.3, 0.7, 1]) for (const mu of [0.05, 0.3, 0.7, 1]) {
       const brute = albedoByHalfVectors(specular(r, geometry), dir(mu, 0), alphaFromRoughness(r));
       expect(Math.abs(brute - directionalAlbedo(mu, r, { geometry }))).toBeLessThan(1e-4);
@@ -103,8 +104,8 @@ describe('energy: the specular albedo with F = 1', () => {
 
   test.each(GEOMETRY_MODELS)('%s: == 1 with multiple-scattering compensation (white furnace)', (geometry) => {
     // The compensated lobe is integrated by brute force: single scattering over half vectors,
-    // the smooth multiple-scattering lobe over l. 1e-3 is the bar of the API; the table's
-    // interpolation error is at most ~6e-4 for n.v >= 0.01.
+    // the smooth multiple-scattering lobe over l. 1e-3 is the bar README.md states for a
+    // compensated white metal (n.v >= 0.01); the table's interpolation error is below it.
     for (const r of [0.01, 0.1, 0.3, 0.6, 1]) for (const mu of [0.01, 0.05, 0.3, 0.7, 1]) {
       const v = dir(mu, 0);
       const alpha = alphaFromRoughness(r);
@@ -131,21 +132,13 @@ function integrateMultiScatter(m: { albedo: Vec3; metallic: number; roughness: n
   let sum = 0;
   for (let k = 0; k + 1 < edges.length; k++) {
     const a = edges[k]!, b = edges[k + 1]!;
-    for (let i = 0; i < 16; i++) {
-      const [x, w] = gauss16(i);
-      const mu = a + (b - a) * x;
+    sum += integrateCC((mu) => {
       const l = dir(mu, 2.0); // any azimuth: the lobe is isotropic
       const t = evaluateTerms(m, N, v, l, model);
-      sum += (b - a) * w * (t ? t.multiScatter[0] * mu : 0);
-    }
+      return t ? t.multiScatter[0] * mu : 0;
+    }, a, b, 16);
   }
   return 2 * Math.PI * sum;
-}
-
-import { gaussLegendre } from '../../src/brdf/index';
-function gauss16(i: number): [number, number] {
-  const g = gaussLegendre(16);
-  return [(1 + g.nodes[i]!) / 2, g.weights[i]! / 2];
 }
 
 describe('split-sum limits (Karis 2013)', () => {
@@ -166,7 +159,10 @@ describe('split-sum limits (Karis 2013)', () => {
     }
   });
   test.each(GEOMETRY_MODELS)('%s: n.v = 1, alpha = 1 gives 1 - ln 2', (geometry) => {
-    // Known in closed form for every G (REFERENCES: mu = 1, a = 1); 1e-7 is quadrature noise x10.
+    // Closed form: at alpha = 1 GGX is D = 1 / pi (Walter et al. 2007, eq. 33), and at n.v = 1
+    // every G here reduces to G1(l) = 2 mu / (1 + mu) (Heitz 2014, eq. 98 and 99 with
+    // Lambda(v) = 0; Karis 2013, eq. 4 with k = 1/2), so E = integral D G / (4 n.v) dl
+    // = integral_0^1 mu / (1 + mu) dmu = 1 - ln 2. 1e-7 is the quadrature's noise x10.
     expect(Math.abs(directionalAlbedo(1, 1, { geometry }) - (1 - Math.LN2))).toBeLessThan(1e-7);
   });
   test('the conventions differ at grazing: about 0.92 (height-correlated) vs 0.60 (separable) at mu = 0.02', () => {
@@ -188,7 +184,7 @@ describe('directional reflectance R(v) of a whole material', () => {
     for (const r of [0.05, 0.5, 1]) for (const mu of [0.1, 0.7]) {
       const m = { ...WHITE_METAL, roughness: r };
       const R = directionalReflectance((l) => evaluateBrdf(m, N, dir(mu, 0), l).specular, N, dir(mu, 0), alphaFromRoughness(r));
-      // The same integral as directionalAlbedo by another method; 1e-4 is the API's accuracy.
+      // The same integral as directionalAlbedo by another method; 1e-4 as README.md states.
       expect(Math.abs(R[0] - directionalAlbedo(mu, r))).toBeLessThan(1e-4);
     }
   });

@@ -62,10 +62,11 @@ describe('half precision', () => {
   });
 
   test('the textbook D_GGX fails in fp16 near the peak; the |n x h|^2 form does not', () => {
-    // r = 0.15, h one degree off n (REFERENCES: textbook +166%, Lagrange 0%). fp16 rounds
-    // n.h = cos(1 deg) = 0.99985 to 1, so 1 - (n.h)^2 vanishes; |n x h|^2 comes from the
-    // components and keeps sin^2 = 3e-4. Bar for "survives": within 1% (about ten roundings of
-    // 2^-11 each).
+    // r = 0.15, h one degree off n. fp16 rounds n.h = cos(1 deg) = 0.99985 to 1, so
+    // 1 - (n.h)^2 vanishes and the textbook form (Walter et al. 2007, eq. 33) returns its peak
+    // 1 / (pi a^2), (cos^2 + sin^2 / a^2)^2 = 2.6 times the true D: the bar for "fails" is +100%.
+    // |n x h|^2 comes from the components and keeps sin^2 = 3e-4. Bar for "survives": within 1%
+    // (about ten roundings of 2^-11 each, IEEE 754 binary16's unit roundoff).
     const alpha = alphaFromRoughness(0.15);
     const t = (1 * Math.PI) / 180;
     const h: Vec3 = [Math.sin(t), 0, Math.cos(t)];
@@ -79,7 +80,7 @@ describe('half precision', () => {
     expect(Math.abs(lagrange / exact - 1)).toBeLessThan(0.01);
   });
 
-  test('fp32 emulation tracks float64 to the GPU parity bar (1e-3 relative) where the BRDF is not tiny', () => {
+  test('fp32 emulation tracks float64 to the GPU parity bar (RELATIVE_TOLERANCE, tests/gpu/compare.ts) where the BRDF is not tiny', () => {
     // fp32 rounds to 6e-8 relative; near grazing, 1 - v.h and 1 - F amplify the cosines'
     // rounding (measured worst 1.3e-4). The shaders are held to 1e-3, so the formulation must be.
     const r = (() => { let s = 5; return () => ((s = (s * 16807) % 2147483647) / 2147483647); })();

@@ -5,8 +5,8 @@
 import { expect, test } from 'vitest';
 import { writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { GEOMETRY_MODELS, ENERGY_LUT_SIZE, MIN_ROUGHNESS, energyTable } from '../../src/brdf/index';
-import { buildEnergyTable, U_WARP } from '../../src/brdf/integrate/energy';
+import { GEOMETRY_MODELS, ENERGY_LUT_SIZE, ENERGY_U_WARP, MIN_ROUGHNESS, energyTable } from '../../src/brdf/index';
+import { buildEnergyTable } from '../../src/brdf/integrate/energy';
 
 const file = fileURLToPath(new URL('../../src/brdf/data/energyTables.json', import.meta.url));
 
@@ -21,6 +21,6 @@ test.each(GEOMETRY_MODELS)('%s: shipped table = quadrature build (to the 15 digi
 if (process.env.UPDATE_TABLES) {
   test('rewrite src/brdf/data/energyTables.json', () => {
     const tables = Object.fromEntries(GEOMETRY_MODELS.map((g) => [g, Array.from(buildEnergyTable(g).E, (x) => Number(x.toPrecision(15)))]));
-    writeFileSync(file, JSON.stringify({ size: ENERGY_LUT_SIZE, uWarp: U_WARP, minRoughness: MIN_ROUGHNESS, tables }) + '\n');
+    writeFileSync(file, JSON.stringify({ size: ENERGY_LUT_SIZE, uWarp: ENERGY_U_WARP, minRoughness: MIN_ROUGHNESS, tables }) + '\n');
   });
 }

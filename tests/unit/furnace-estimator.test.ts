@@ -8,7 +8,8 @@
 import { describe, expect, it } from 'vitest';
 import type { Model, Vec3 } from '../../src/brdf/index';
 import { DIELECTRIC_F0, directionalAlbedo, mulberry32, splitSum } from '../../src/brdf/index';
-import { estimatePixel, furnacePoint, furnaceScrambleKeys, orthonormalBasis } from '../../src/gl/furnace/estimator';
+import { orthonormalBasis } from '../../src/brdf/integrate/basis';
+import { estimatePixel, furnacePoint, furnaceScrambleKeys } from '../../src/gl/furnace/estimator';
 import { cellSize, centrePixel, spherePixels, type SpherePixel } from '../../src/gl/furnace/layout';
 import { FURNACE_SCHEMA } from '../../src/state/furnace';
 
@@ -91,7 +92,8 @@ describe(`white metal at ${SAMPLES} samples, every n.v of a ${CELL}-pixel sphere
   /**
    * Tolerance 0.003: the estimator's own error. Its RMS over the sphere (this twin, 150 pixels)
    * is 3.7e-4 at r = 1 and below that elsewhere; over ~1800 pixels the worst is near 4 RMS, and
-   * the bar the widget must meet is 0.005 (compensated) / 0.01 (uncompensated). A wrong weight
+   * the bar the widget must meet is COMPENSATED_BAR = 0.005 / UNCOMPENSATED_BAR = 0.01
+   * (tests/e2e/furnace-widget.spec.ts). A wrong weight
    * or pdf misses by the lobe's energy (>= 0.05 at r = 1); a wrong sampler frame by more than 0.01.
    */
   const TOLERANCE = 3e-3;

@@ -1,5 +1,6 @@
 import { describe, expect, test } from 'vitest';
-import { formatCompare, parseCompare, LOBE_SCHEMA, ENERGY_SCHEMA } from '../../src/state/lobe';
+import { formatCompare, parseCompare, LOBE_SCHEMA } from '../../src/state/lobe';
+import { ENERGY_SCHEMA } from '../../src/state/energy';
 import { ParamStore } from '../../src/state/schema';
 import { hexToLinear } from '../../src/color/srgb';
 import { toHexColor } from '../../src/color/luminance';

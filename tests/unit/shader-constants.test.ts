@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import * as constants from '../../src/brdf/constants';
 import { energyMu, energyU } from '../../src/brdf/index';
-import { GLSL_CONSTANT_DEFINES, glslFloat, glslInt, INT_CONSTANTS } from '../../src/gl/core/glslConstants';
+import { GLSL_CONSTANT_DEFINES, GLSL_CONSTANT_GROUPS, glslFloat, glslInt, glslUint, INT_CONSTANTS } from '../../src/gl/core/glslConstants';
 import { SHADER_FILES } from '../../src/gl/core/shaderLoader';
 
 const parse = (literal: string) => Number(literal.replace(/\.0$/, ''));
@@ -27,6 +27,26 @@ describe('GLSL constants come from src/brdf/constants.ts', () => {
     expect(() => glslFloat(NaN)).toThrow(RangeError);
     expect(glslInt(48)).toBe('48');
     expect(() => glslInt(1.5)).toThrow(RangeError);
+    expect(glslUint(2891336453)).toBe('2891336453u');
+    expect(() => glslUint(2 ** 32)).toThrow(RangeError);
+    expect(() => glslUint(-1)).toThrow(RangeError);
+  });
+
+  it('one route for every constant: each group names its TS module, no name is generated twice', () => {
+    const names = GLSL_CONSTANT_GROUPS.flatMap((g) => Object.keys(g.defines));
+    expect(new Set(names).size).toBe(names.length);
+    for (const g of GLSL_CONSTANT_GROUPS) expect(g.origin).toMatch(/^src\//);
+    // The IBL, tone-mapping, PCG and display defines come this way too (they used to be build defines).
+    for (const name of ['IBL_ENV_CUBE_SIZE', 'SH_K00', 'TONE_MAPPING_ACES', 'PCG_MULTIPLIER', 'DISPLAY_LUT', 'IBL_SCENE_FLOOR', 'FURNACE_VIEW_HEAT', 'MATERIAL_MAX_LIGHTS'])
+      expect(names, name).toContain(name);
+  });
+
+  it('no shader defines a generated name itself', () => {
+    const generated = new Set(GLSL_CONSTANT_GROUPS.flatMap((g) => Object.keys(g.defines)));
+    const hits: string[] = [];
+    for (const [path, source] of Object.entries(SHADER_FILES))
+      for (const m of source.matchAll(/^\s*#\s*define\s+(\w+)/gm)) if (generated.has(m[1]!)) hits.push(`shaders/${path}: #define ${m[1]}`);
+    expect(hits).toEqual([]);
   });
 
   it('ENERGY_U_WARP is the warp energyU and energyMu use', () => {
@@ -53,17 +73,21 @@ function literals(source: string): { value: number; text: string; line: number }
   return out;
 }
 
-describe('no shared constant is repeated as a GLSL literal', () => {
+describe('no generated constant is repeated as a GLSL literal', () => {
   // Formula coefficients (1/2, 2, 4 ...) are not constants; a shared constant whose value is
   // one of these cannot be told from them and is not scanned. Nor are small integer counts
   // (loop bounds below 16: 8 points, 10 or 12 steps), which read like coefficients (8.0 pi).
   const COEFFICIENTS = new Set([0, 0.25, 0.5, 1, 2, 4]);
   const isSmallCount = (v: number) => Number.isInteger(v) && v < 16;
-  const scanned = Object.entries(constants).filter(([, v]) => typeof v === 'number' && !COEFFICIENTS.has(v) && !isSmallCount(v)) as [string, number][];
+  // Of the other groups, the fractions (IBL_LUMA_*, SH_K*, ...) and the 32-bit hash constants:
+  // their integer sizes (SOBOL_BITS 24, a 64-texel table) coincide with unrelated counts in GLSL
+  // (a 24 x 12 bump grid, a 1/64 coverage threshold).
+  const isScanned = (group: (typeof GLSL_CONSTANT_GROUPS)[number], v: number) => group.origin === 'src/brdf/constants.ts' || !Number.isInteger(v) || v >= 2 ** 16;
+  const scanned = GLSL_CONSTANT_GROUPS.flatMap((g) => Object.entries(g.values).filter(([, v]) => isScanned(g, v))).filter(([, v]) => !COEFFICIENTS.has(v) && !isSmallCount(v));
 
   it('scans for something (the scan itself finds a planted literal)', () => {
-    const planted = literals('float x = 3.14159; // 0.04 in a comment is fine\nfloat y = 1.0;');
-    expect(planted.map((l) => l.value)).toEqual([3.14159, 1.0]);
+    const planted = literals('float x = 1.5625; // 0.04 in a comment is fine\nfloat y = 1.0;');
+    expect(planted.map((l) => l.value)).toEqual([1.5625, 1.0]);
   });
 
   it('every shader file', () => {

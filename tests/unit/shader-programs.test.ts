@@ -3,7 +3,8 @@ import { describe, expect, it } from 'vitest';
 import { ENERGY_LUT_SIZE, energyTable } from '../../src/brdf/index';
 import { energyTextureData, getEnergyTexture } from '../../src/gl/material/energyTexture';
 import type { MaterialUniforms } from '../../src/gl/material/programs';
-import { DEFAULT_MATERIAL_UNIFORMS, MAX_LIGHTS, buildMaterialShaders, cachedMaterialCount, getMaterialProgram, setMaterialUniforms } from '../../src/gl/material/programs';
+import { MAX_LIGHTS } from '../../src/gl/material/constants';
+import { DEFAULT_MATERIAL_UNIFORMS, buildMaterialShaders, cachedMaterialCount, getMaterialProgram, setMaterialUniforms } from '../../src/gl/material/programs';
 import { GLSL_VERSION_LINE } from '../../src/gl/core/shaderLoader';
 import { makeVariant } from '../../src/gl/material/variants';
 
@@ -11,7 +12,7 @@ describe('getMaterialProgram', () => {
   it('shares one material between equal variants and builds one per distinct variant', () => {
     const a = getMaterialProgram(makeVariant({ geometry: 'smith-separable' }));
     const b = getMaterialProgram(makeVariant({ geometry: 'smith-separable' }));
-    const c = getMaterialProgram(makeVariant({ geometry: 'smith-separable', debugView: 'G' }));
+    const c = getMaterialProgram(makeVariant({ geometry: 'smith-separable', view: 'G' }));
     expect(b).toBe(a);
     expect(c).not.toBe(a);
   });

@@ -1,7 +1,7 @@
 // An orthonormal basis (t, b, n) around a unit normal, continuous except at n.z = 0 sign flips,
 // with no branch on a degenerate cross product: Duff, Burgess, Christensen, Hery, Kensler, Liani,
 // Villemin 2017, "Building an Orthonormal Basis, Revisited", JCGT 6(1), listing 3. Twin of
-// orthonormalBasis in src/gl/furnace/estimator.ts. Used by the furnace's ground truth and every
+// orthonormalBasis in src/brdf/integrate/basis.ts. Used by the furnace's ground truth and every
 // IBL pass (toWorld in shaders/ibl/common.glsl).
 
 // #region orthonormalBasis

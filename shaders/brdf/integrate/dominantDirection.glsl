@@ -3,9 +3,9 @@
 // Twin of dominantDirectionMix in src/brdf/integrate/dominantDirection.ts (the derivation is
 // there): maximise C(t) = sum_k w_k D(h_k) (d.l_k)+ over the points of splitSumClipped's rule
 // at DOMINANT_DIRECTION_ORDER, by a scan and golden-section search. Needs splitSum.glsl
-// (visibleRayEnd, alphaFromRoughness), D_GGX.glsl and the defines DOMINANT_DIRECTION_GL_NODES /
-// _WEIGHTS (the Gauss-Legendre rule on [0, 1], generated from the TS rule by
-// src/gl/lut/defines.ts, with DFG_LUT_DOMINANT_DIRECTION; without it this file is empty).
+// (visibleRayEnd, clippedRulePoint; alphaFromRoughness by its roughness.glsl), D_GGX.glsl and the defines
+// DOMINANT_DIRECTION_GL_NODES / _WEIGHTS (the Gauss-Legendre rule on [0, 1], generated from the
+// TS rule by src/gl/lut/defines.ts, with DFG_LUT_DOMINANT_DIRECTION; else this file is empty).
 
 #ifdef DFG_LUT_DOMINANT_DIRECTION
 #define DOMINANT_DIRECTION_POINTS (DOMINANT_DIRECTION_ORDER * DOMINANT_DIRECTION_ORDER)

@@ -5,18 +5,14 @@
 // Texture (src/gl/material/energyTexture.ts): ENERGY_LUT_SIZE^2 RG32F, texel (i, j) = (E, 1 - E), both
 // from the float64 table, at u_i = i / (N - 1) on the warped n.v axis
 // u = mu (1 + w) / (mu + w), w = ENERGY_U_WARP alpha, and roughness row j (energyRowRoughness).
-// The loss 1 - E is stored, not recomputed: at low roughness it is 1e-8 .. 1e-4, below what an
-// fp32 E near 1 resolves (spacing 6e-8), and f_ms is a product of two losses.
+// The loss 1 - E is stored, not recomputed: at low roughness it falls below what an fp32 E near 1
+// resolves (spacing 6e-8), and f_ms is a product of two losses.
 // Bilinear interpolation by hand with texelFetch between integer nodes clamped to the edge,
-// exactly energy.ts's axis(), independent of the texture's filter mode.
+// exactly energy.ts's nodeAxis(), independent of the texture's filter mode. The n.v axis is laid
+// out with energyAlpha (brdf/roughness.glsl).
+#include "brdf/roughness.glsl"
 
 // #region lookupEnergy
-// The table's own alpha (TS alphaFromRoughness), also in mediump: the nodes were laid out with it.
-float energyAlpha(float roughness) {
-  float r = max(roughness, MIN_ROUGHNESS);
-  return r * r;
-}
-
 float energyU(float NdotV, float alpha) {
   float mu = clamp(NdotV, 0.0, 1.0);
   float w = alpha * ENERGY_U_WARP;
@@ -50,7 +46,7 @@ void energyAxis(float x, out int i0, out int i1, out float t) {
 
 // (E, 1 - E) at (n.v, roughness): bilinear in (u, y) between nodes. Along u the position is
 // measured from the top node, q = (N - 1)(1 - u) (the same nodes and weights as energy.ts's
-// axis(u), which measures from the bottom), so the weights keep their digits where u -> 1.
+// nodeAxis(u), which measures from the bottom), so the weights keep their digits where u -> 1.
 vec2 lookupEnergyAndLoss(highp sampler2D table, float NdotV, float roughness) {
   float q = clamp(energyUComplement(NdotV, energyAlpha(roughness)), 0.0, 1.0) * float(ENERGY_LUT_SIZE - 1);
   int k0 = min(ENERGY_LUT_SIZE - 2, int(floor(q)));
@@ -79,9 +75,9 @@ float xMinusLog1p(float x) {
 // 1 - E_avg at a roughness, E_avg = 2 integral_0^1 E_table(mu) mu dmu, the exact integral of the
 // interpolated table (energy.ts lookupEnergyLost): on segment i, 1 - E = c + s u, and
 // (1 - E) mu = P mu + Q mu / (mu + w), P = c + s (1 + w), Q = -s w (1 + w).
-// Same values, written for fp32 (TS's float64 form loses 1e-3 of the result here at low roughness):
+// Same values, written for fp32 (TS's float64 form would lose digits here at low roughness):
 // - P = l0 (1 - k) + l1 k with k = (1 + w - u0) / du = (N - 1 - i) + w (N - 1): on the last
-//   segment c and s (1 + w) are ~5 and cancel to ~1e-4, while both terms of this form are small;
+//   segment c and s (1 + w) are large and cancel to a small P, while both terms of this form are small;
 // - integral mu / (mu + w) = (m1 - m0) - w ln((m1 + w) / (m0 + w)) written
 //   (m1 - m0) m0 / (m0 + w) + w g(x), g = xMinusLog1p, x = (m1 - m0) / (m0 + w): two positive
 //   terms, no cancellation on short segments; and m1^2 - m0^2 = (m1 - m0)(m1 + m0).

@@ -1,6 +1,6 @@
 // Integer building blocks of the progressive Monte Carlo estimators (the furnace's ground truth,
-// shaders/furnace/sequence.glsl; the IBL ground truth and reference, shaders/ibl/random.glsl).
-// Twin of sobol2Bits and pcgHash in src/gl/furnace/estimator.ts.
+// shaders/furnace/sequence.glsl; the IBL ground truth and reference, shaders/ibl/rotatedSobol.glsl).
+// Twin of sobol2Bits and pcgHash in src/brdf/integrate/random.ts.
 // - sobol2Bits: dimension 2 of Sobol's sequence as 32 bits (Sobol' 1967, "On the distribution
 //   of points in a cube and the approximate evaluation of integrals"; as in Kollig and Keller
 //   2002, "Efficient Multidimensional Sampling", Sobol2()): with the van der Corput radical
@@ -9,8 +9,8 @@
 //   any power-of-two number of samples (Hammersley's i / N needs N fixed in advance). Direction
 //   numbers v_k = v_{k-1} ^ (v_{k-1} >> 1) (column k of Pascal's triangle mod 2).
 // - pcgHash: Jarzynski and Olano 2020, "Hash Functions for GPU Rendering", JCGT 9(3), pcg().
-//   PCG_* are generated from src/gl/furnace/estimator.ts (PCG_DEFINES, in the furnace's and the
-//   IBL programs' defines).
+//   PCG_* are generated defines (src/gl/core/glslConstants.ts) from the constants of
+//   src/brdf/integrate/random.ts.
 #include "brdf/integrate/hammersley.glsl"
 
 // #region sobol2

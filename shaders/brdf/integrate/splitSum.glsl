@@ -1,5 +1,5 @@
 // Split-sum environment BRDF, as a GPU LUT generator computes it. Twin of splitSumMonteCarlo,
-// splitSumClipped, alphaFromRoughness, tableNdotV, tableRoughness in src/brdf/integrate/splitSum.ts.
+// splitSumClipped, visibleRayEnd and clippedRulePoints in src/brdf/integrate/splitSum.ts.
 // Karis 2013, "Real Shading in Unreal Engine 4", eq. 8 and the IntegrateBRDF listing:
 // integral f_spec cos = F0 scale + bias, scale = int (1 - Fc) f/F cos, bias = int Fc f/F cos,
 // Fc = (1 - v.h)^5. NDF sampling weight G (v.h) / (n.v n.h) (Karis 2013); VNDF sampling weight
@@ -8,6 +8,7 @@
 // The strategy is SPLIT_SUM_STRATEGY (STRATEGY_NDF, STRATEGY_VNDF: Hammersley points;
 // STRATEGY_VNDF_CLIPPED: the horizon-clipped product rule), the geometry BRDF_GEOMETRY.
 #include "brdf/precision.glsl"
+#include "brdf/roughness.glsl"
 #include "brdf/G1_Smith.glsl"
 #include "brdf/geometry.glsl"
 #include "brdf/integrate/hammersley.glsl"
@@ -16,23 +17,6 @@
 #define STRATEGY_NDF 0
 #define STRATEGY_VNDF 1
 #define STRATEGY_VNDF_CLIPPED 2
-
-// #region alphaFromRoughness
-// alpha = max(roughness, MIN_ROUGHNESS)^2: the one place roughness becomes alpha
-// (MIN_ROUGHNESS_MEDIUMP in mediump, see precision.glsl).
-float alphaFromRoughness(float roughness) {
-  float r = max(roughness, MIN_ROUGHNESS_FOR_PRECISION);
-  return r * r;
-}
-// #endregion alphaFromRoughness
-
-// The n.v of table column i and the roughness of row j: generated at the edges, i / (size - 1).
-float tableNdotV(int i, int size) {
-  return max(float(i) / float(size - 1), TABLE_MIN_NDOTV);
-}
-float tableRoughness(int j, int size) {
-  return max(float(j) / float(size - 1), MIN_ROUGHNESS);
-}
 
 // The end of the visible part of the ray u2 = const of the visible-normal disk: where
 // l = reflect(v, h(u1, u2)) crosses the horizon, by bisection (twin of visibleRayEnd in

@@ -3,7 +3,8 @@ import type { Vec3 } from '../vec3';
 import { dot } from '../vec3';
 import { DOMINANT_DIRECTION_BRACKET, DOMINANT_DIRECTION_MIN_VIEW_ANGLE, DOMINANT_DIRECTION_ORDER, DOMINANT_DIRECTION_SCAN, DOMINANT_DIRECTION_STEPS, TABLE_MIN_NDOTV } from '../constants';
 import { D_GGX } from '../D_GGX';
-import { alphaFromRoughness, clippedRulePoints } from './splitSum';
+import { alphaFromRoughness } from '../roughness';
+import { clippedRulePoints } from './splitSum';
 import { goldenSectionMax } from './goldenSection';
 
 /**
@@ -21,8 +22,10 @@ import { goldenSectionMax } from './goldenSection';
  *   C(t) = integral K_d(t)(l) w(l) dl,
  * estimated with splitSumClipped's rule at DOMINANT_DIRECTION_ORDER (the points l_k and weights
  * of the true lobe, F = 1) and maximised over t by a scan of [0, searchBracket], then
- * golden-section search around its best point (maximiseScanThenGolden). The result goes from t ~ 0 for smooth surfaces
- * viewed head-on to ~0.4 at roughness 0.6 and grazing n.v, and 1 at roughness 1.
+ * golden-section search around its best point (maximiseScanThenGolden). t grows from ~0 for a
+ * smooth surface to 1 at roughness 1, and with the view angle at a given roughness
+ * (tests/unit/brdf-exact.test.ts). Twin of dominantDirectionMix in
+ * shaders/brdf/integrate/dominantDirection.glsl.
  */
 export function dominantDirectionMix(NdotV: number, roughness: number, model?: Model): number {
   const mu = Math.min(Math.cos(DOMINANT_DIRECTION_MIN_VIEW_ANGLE), Math.max(NdotV, TABLE_MIN_NDOTV));
@@ -36,9 +39,9 @@ export function dominantDirectionMix(NdotV: number, roughness: number, model?: M
  * The upper end of the search for t: DOMINANT_DIRECTION_BRACKET times the t that points at the
  * lobe's centroid (its mean direction, sum_k w_k l_k). The L2 optimum lies between the mirror
  * (t = 0) and the centroid (the kernel, symmetric about d, must also cover the lobe's near side),
- * and scaling the scan to it keeps a narrow lobe's peak resolved: at roughness 0.03 the peak in
- * t is 1e-3 wide, where a scan of [0, 1] would step 0.06 and land on bumps that far-out points of
- * the lobe put in C's tail.
+ * and scaling the scan to it keeps a narrow lobe's peak resolved: at low roughness the peak in t
+ * is far narrower than the steps of a scan of [0, 1], which would land on bumps that far-out
+ * points of the lobe put in C's tail.
  */
 export function searchBracket(mu: number, lobe: readonly (readonly [Vec3, number])[]): number {
   let mx = 0;

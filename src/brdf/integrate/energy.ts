@@ -1,18 +1,21 @@
 import type { GeometryModel } from '../models';
 import { ENERGY_LUT_SIZE, ENERGY_U_WARP, MIN_ROUGHNESS } from '../constants';
-import { alphaFromRoughness, splitSumQuadrature } from './splitSum';
+import { alphaFromRoughness } from '../roughness';
+import { nodeAxis } from './lutCoords';
+import { splitSumQuadrature } from './splitSum';
 import precomputed from '../data/energyTables.json' with { type: 'json' };
 
 /**
  * The directional-albedo table E(n.v, roughness) (F = 1, single scattering) used by the
  * Kulla-Conty energy compensation, and the exact average of its interpolant.
  *
- * Axis for n.v: u = mu (1 + w) / (mu + w), w = U_WARP alpha, alpha = roughness^2 (maps [0, 1]
- * onto [0, 1]). At low roughness E changes on the scale mu ~ alpha (G1 falls off only at extreme
- * grazing), far finer than any uniform grid; in u that transition spans a good part of the axis,
- * and for mu >> alpha, 1 - E ~ alpha / mu ~ 1 - u, so E is close to linear in u.
- * Axis for roughness: y = (r - r_min) / (1 - r_min), nodes j / (N - 1), r_min = MIN_ROUGHNESS. E is bilinear in (u, r) between nodes (texel-centre
- * addressing: the value a hardware filter gives a width-N texture at x / N + 0.5 / N).
+ * Axis for n.v: u = mu (1 + w) / (mu + w), w = ENERGY_U_WARP alpha, alpha = alphaFromRoughness
+ * (maps [0, 1] onto [0, 1]). At low roughness E changes on the scale mu ~ alpha (G1 falls off
+ * only at extreme grazing), far finer than any uniform grid; in u that transition spans a good
+ * part of the axis, and for mu >> alpha, 1 - E ~ alpha / mu ~ 1 - u, so E is close to linear in u.
+ * Axis for roughness: y = (r - r_min) / (1 - r_min), r_min = MIN_ROUGHNESS. Nodes at
+ * u_i = i / (N - 1), y_j = j / (N - 1), and E bilinear in (u, y) between them (the GLSL twin,
+ * shaders/brdf/integrate/energy.glsl, interpolates the same nodes by hand with texelFetch).
  *
  * E and E_avg are defined by this table, not by per-call integrals, so the GLSL twin (which reads
  * the same table) computes the same numbers; and E_avg is the exact integral of the interpolated
@@ -24,11 +27,6 @@ export interface EnergyTable {
   /** E[j * size + i]: column i at u_i = i / (size - 1), row j at energyRowRoughness(j) */
   readonly E: Float64Array;
 }
-
-
-
-/** Warp scale of the n.v axis (the one definition is in constants.ts). */
-export const U_WARP = ENERGY_U_WARP;
 
 const tables = new Map<string, EnergyTable>();
 
@@ -58,19 +56,19 @@ function precomputedTable(geometry: GeometryModel, size: number): EnergyTable | 
   const data = precomputed as EnergyTableData;
   const values = data.tables[geometry];
   // A table generated for other axes is stale: build instead of reading wrong numbers.
-  if (data.size !== size || data.uWarp !== U_WARP || data.minRoughness !== MIN_ROUGHNESS || !values) return null;
+  if (data.size !== size || data.uWarp !== ENERGY_U_WARP || data.minRoughness !== MIN_ROUGHNESS || !values) return null;
   return { size, geometry, E: Float64Array.from(values) };
 }
 
-/** The warped n.v coordinate of the table, u = mu (1 + w) / (mu + w), w = U_WARP alpha. */
+/** The warped n.v coordinate of the table, u = mu (1 + w) / (mu + w), w = ENERGY_U_WARP alpha. */
 export function energyU(NdotV: number, alpha: number): number {
   const mu = Math.min(1, Math.max(0, NdotV));
-  const w = alpha * U_WARP;
+  const w = alpha * ENERGY_U_WARP;
   return (mu * (1 + w)) / (mu + w);
 }
 /** Inverse of energyU: mu = w u / (1 + w - u). */
 export function energyMu(u: number, alpha: number): number {
-  const w = alpha * U_WARP;
+  const w = alpha * ENERGY_U_WARP;
   return (w * u) / (1 + w - u);
 }
 /** Roughness of table row j: MIN_ROUGHNESS to 1 in equal steps (both ends are nodes). */
@@ -96,17 +94,10 @@ export function buildEnergyTable(geometry: GeometryModel, size = ENERGY_LUT_SIZE
   return { size, geometry, E };
 }
 
-/** Position of x in [0, 1] on an n-node axis: the two nodes and the fraction, clamped to the edges. */
-function axis(x: number, n: number): [number, number, number] {
-  const p = Math.min(1, Math.max(0, x)) * (n - 1);
-  const i0 = Math.min(n - 2, Math.floor(p));
-  return [i0, i0 + 1, p - i0];
-}
-
 /** Row j0 and j1 blended at the roughness: the column values of E along u at that roughness. */
 function blendedRow(table: EnergyTable, roughness: number): Float64Array {
   const n = table.size;
-  const [j0, j1, fy] = axis(energyY(roughness), n);
+  const [j0, j1, fy] = nodeAxis(energyY(roughness), n);
   const row = new Float64Array(n);
   for (let i = 0; i < n; i++) row[i] = table.E[j0 * n + i]! * (1 - fy) + table.E[j1 * n + i]! * fy;
   return row;
@@ -116,8 +107,8 @@ function blendedRow(table: EnergyTable, roughness: number): Float64Array {
 export function lookupEnergy(table: EnergyTable, NdotV: number, roughness: number): number {
   const n = table.size;
   const alpha = alphaFromRoughness(roughness);
-  const [i0, i1, fx] = axis(energyU(NdotV, alpha), n);
-  const [j0, j1, fy] = axis(energyY(roughness), n);
+  const [i0, i1, fx] = nodeAxis(energyU(NdotV, alpha), n);
+  const [j0, j1, fy] = nodeAxis(energyY(roughness), n);
   const e = table.E;
   const top = e[j0 * n + i0]! * (1 - fx) + e[j0 * n + i1]! * fx;
   const bottom = e[j1 * n + i0]! * (1 - fx) + e[j1 * n + i1]! * fx;
@@ -133,7 +124,7 @@ export function lookupEnergy(table: EnergyTable, NdotV: number, roughness: numbe
 export function lookupEnergyLost(table: EnergyTable, roughness: number): number {
   const n = table.size;
   const alpha = alphaFromRoughness(roughness);
-  const w = alpha * U_WARP;
+  const w = alpha * ENERGY_U_WARP;
   const row = blendedRow(table, roughness);
   let sum = 0;
   for (let i = 0; i + 1 < n; i++) {
@@ -150,9 +141,4 @@ export function lookupEnergyLost(table: EnergyTable, roughness: number): number 
     sum += (P * (m1 * m1 - m0 * m0)) / 2 + Q * (m1 - m0 - w * Math.log((m1 + w) / (m0 + w)));
   }
   return 2 * sum;
-}
-
-/** E_avg of the table at a roughness (1 - lookupEnergyLost). */
-export function lookupEnergyAvg(table: EnergyTable, roughness: number): number {
-  return 1 - lookupEnergyLost(table, roughness);
 }

@@ -59,14 +59,3 @@ export function integrate1D(f: (x: number) => number, a: number, b: number, n: n
   for (let i = 0; i < n; i++) sum += weights[i]! * f(mid + half * nodes[i]!);
   return sum * half;
 }
-
-/** Integral over a union of panels [edges[k], edges[k+1]], each with the n-point rule. */
-export function integratePanels(f: (x: number) => number, edges: readonly number[], n: number): number {
-  let sum = 0;
-  for (let k = 0; k + 1 < edges.length; k++) {
-    const a = edges[k]!;
-    const b = edges[k + 1]!;
-    if (b > a) sum += integrate1D(f, a, b, n);
-  }
-  return sum;
-}

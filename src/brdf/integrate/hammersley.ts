@@ -1,7 +1,8 @@
 /**
  * The Hammersley point set: (i / n, radical inverse of i in base 2).
  * Hammersley and Handscomb 1964, "Monte Carlo Methods", sec. 3.4 (van der Corput sequence);
- * bit reversal as in Karis 2013, "Real Shading in Unreal Engine 4" (Hammersley()).
+ * bit reversal as in Karis 2013, "Real Shading in Unreal Engine 4" (Hammersley()). Twin of
+ * shaders/brdf/integrate/hammersley.glsl.
  */
 export function radicalInverseBase2(i: number): number {
   let bits = i >>> 0;
@@ -18,17 +19,3 @@ export function hammersley(i: number, n: number): [number, number] {
   return [i / n, radicalInverseBase2(i)];
 }
 
-/**
- * A small seeded PRNG (Mulberry32, Tommy Ettinger 2017, public domain) for tests and stochastic
- * estimators: the same seed gives the same sequence on every machine.
- */
-export function mulberry32(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}

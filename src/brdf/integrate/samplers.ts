@@ -6,7 +6,8 @@ import { G1_Smith } from '../G1_Smith';
 
 /**
  * Direction samplers on the hemisphere around n = +z, each with its pdf (per solid angle).
- * `u` is a point in [0, 1)^2 (Hammersley or random).
+ * `u` is a point in [0, 1)^2 (Hammersley or random). sampleCosineHemisphere, sampleGGX_NDF and
+ * sampleGGX_VNDF are twins of shaders/brdf/integrate/samplers.glsl.
  */
 export type Sample2 = readonly [number, number];
 
@@ -76,9 +77,4 @@ export function pdfGGX_VNDF(v: Vec3, h: Vec3, alpha: number): number {
   if (v[2] <= 0) return 0;
   const D = D_GGX(h[2], h[0] * h[0] + h[1] * h[1], alpha);
   return (G1_Smith(v[2], alpha) * Math.max(0, dot(v, h)) * D) / v[2];
-}
-
-/** pdf of l = reflect(-v, h) given the pdf of h: p(l) = p(h) / (4 |v.h|) (Walter et al. 2007, eq. 14). */
-export function pdfReflectedFromHalf(pdfH: number, VdotH: number): number {
-  return VdotH > 0 ? pdfH / (4 * VdotH) : 0;
 }

@@ -1,12 +1,14 @@
-import type { GeometryModel, Model } from '../models';
+import type { Model } from '../models';
 import { resolveModel } from '../models';
 import type { Vec3 } from '../vec3';
 import { dot, reflect } from '../vec3';
-import { MIN_ROUGHNESS, PI, SPLIT_SUM_HORIZON_STEPS, TABLE_MIN_NDOTV } from '../constants';
+import { PI, SPLIT_SUM_HORIZON_STEPS, TABLE_MIN_NDOTV } from '../constants';
 import { G_BY_MODEL } from '../geometry';
 import { G1_Smith } from '../G1_Smith';
+import { alphaFromRoughness } from '../roughness';
 import { gaussLegendre } from './gaussLegendre';
 import { hammersley } from './hammersley';
+import { tableNdotV, tableRoughness } from './lutCoords';
 import { sampleGGX_NDF, sampleGGX_VNDF } from './samplers';
 
 /**
@@ -20,12 +22,6 @@ import { sampleGGX_NDF, sampleGGX_VNDF } from './samplers';
 export interface SplitSum {
   scale: number;
   bias: number;
-}
-
-/** alpha = max(roughness, MIN_ROUGHNESS)^2: the one place roughness becomes alpha. */
-export function alphaFromRoughness(roughness: number): number {
-  const r = Math.max(roughness, MIN_ROUGHNESS);
-  return r * r;
 }
 
 const PANEL_NODES = 16;
@@ -163,8 +159,9 @@ export function clippedOrder(samples: number): number {
  * whose error falls fast on a smooth integrand. u2 takes equally spaced midpoints: the integrand
  * is periodic in u2, where the midpoint rule converges fast, faster than any power for a smooth
  * one (Trefethen and Weideman 2014, "The exponentially convergent trapezoidal rule", SIAM Review
- * 56(3)). samples = order^2 evaluations (clippedOrder). Against the quadrature on the 32^2 table:
- * 8.8e-4 max at 256 (9.7e-4 on the GPU, tests/gpu/lut.spec.ts), where Hammersley VNDF gives 4.3e-3.
+ * 56(3)). samples = order^2 evaluations (clippedOrder). Its error against the quadrature, and
+ * against Hammersley VNDF at the same cost, is measured by tests/unit/brdf-exact.test.ts (float64)
+ * and tests/gpu/lut.spec.ts (the GLSL twin).
  */
 export function splitSumClipped(NdotV: number, roughness: number, samples: number, model?: Model): SplitSum {
   const mu = Math.min(1, Math.max(NdotV, TABLE_MIN_NDOTV));
@@ -233,19 +230,10 @@ export interface SplitSumTableOptions {
   model?: Model;
 }
 
-/** The n.v of table column i: generated at the edges, i / (size - 1) (floored at TABLE_MIN_NDOTV). */
-export function tableNdotV(i: number, size: number): number {
-  return Math.max(i / (size - 1), TABLE_MIN_NDOTV);
-}
-/** The roughness of table row j: j / (size - 1) (floored at MIN_ROUGHNESS). */
-export function tableRoughness(j: number, size: number): number {
-  return Math.max(j / (size - 1), MIN_ROUGHNESS);
-}
-
 /**
  * A size x size split-sum table, (scale, bias) interleaved, row j = roughness, column i = n.v,
- * generated at node positions (edges exact). Read it bilinearly between the nodes, as dfgLookup
- * (shaders/ibl/splitSum.glsl) does.
+ * generated at the nodes of lutCoords.ts (edges exact). Read it bilinearly between the nodes, as
+ * dfgLookup (shaders/brdf/integrate/lutCoords.glsl) does.
  */
 export function splitSumTable(size: number, options: SplitSumTableOptions = {}): Float64Array {
   const { samples = 1024, strategy = 'quadrature', model } = options;
@@ -261,6 +249,3 @@ export function splitSumTable(size: number, options: SplitSumTableOptions = {}):
   }
   return out;
 }
-
-/** Geometry models have their own tables: a LUT must match the shader's G (REFERENCES.md). */
-export type { GeometryModel };

@@ -6,13 +6,13 @@
  * Each widget owns a plain 2D canvas in its own DOM; to draw a widget, the renderer renders the
  * widget's scene into the bottom-left w x h corner of the shared drawing buffer and copies that
  * rectangle into the widget's 2D canvas with drawImage in the same task (the drawing buffer is
- * valid until the task ends, so preserveDrawingBuffer is not needed).
- * Measured here (SwiftShader, 300 x 300 sphere, MSAA): the render costs ~22 ms, the drawImage
- * copy ~0.1 ms on top; `blitMs` in the stats is larger because drawImage is where the CPU waits
- * for the GPU to finish the widget's draws. The alternative, one page-sized canvas behind the
- * page with a scissor rectangle per widget, must redraw every visible widget on every scroll
- * (25 grid widgets x ~20 ms = 0.5 s per scrolled frame on this machine) and fights layout
- * (z-order, overflow, transforms); with per-widget canvases scrolling costs zero draws.
+ * valid until the task ends, so preserveDrawingBuffer is not needed). The copy is one drawImage
+ * per draw (tests/e2e/renderer.spec.ts logs the time spent in draws and in drawImage per widget
+ * for a page of 25; drawImage is also where the CPU waits for the GPU to finish the widget's
+ * draws). The alternative, one page-sized canvas behind the page with a scissor rectangle per
+ * widget, must redraw every visible widget on every scroll (25 renders per scrolled frame for
+ * that page) and fights layout (z-order, overflow, transforms); with per-widget canvases
+ * scrolling costs zero draws.
  *
  * Draw on demand: a widget calls `invalidate()` when something it shows changes; the renderer
  * draws dirty widgets that are in view (IntersectionObserver) in the next animation frame and
@@ -25,15 +25,15 @@
  * `window.__pbrRenderer` exposes `stats` (frames, drawCalls, perWidget) and `idle()` for tests.
  */
 import * as THREE from 'three';
-import { installShaderErrorReporting } from '../material/programs';
+import { installShaderErrorReporting } from './programs';
 
 /** Largest backing-store side of one widget, in device pixels (bounds memory on huge screens). */
 export const MAX_BACKING_PX = 2048;
 
 /**
  * Time slice of one animation frame: after this much drawing the rest waits for the next frame,
- * so a page of many widgets on a slow GPU (SwiftShader: ~20 ms a widget) stays responsive while
- * it fills in. At least one widget is drawn per frame.
+ * so a page of many widgets on a slow GPU (SwiftShader takes tens of milliseconds a widget)
+ * stays responsive while it fills in. At least one widget is drawn per frame.
  */
 const FRAME_BUDGET_MS = 30;
 
@@ -82,6 +82,8 @@ export interface RendererStats {
   programs: number;
   /** Milliseconds spent in the last frame that drew, drawing and blitting. */
   lastFrameMs: number;
+  /** Milliseconds spent in the clients' draws in total (issuing them; the GPU may finish later). */
+  drawMs: number;
   /** Milliseconds spent in drawImage in total: the copies, plus the wait for the GPU to finish. */
   blitMs: number;
 }
@@ -99,7 +101,7 @@ interface ClientState {
 export class PageRenderer {
   readonly stats: RendererStats = {
     frames: 0, drawCalls: 0, perWidget: {}, contexts: 0, contextLosses: 0, contextRestores: 0,
-    programs: 0, lastFrameMs: 0, blitMs: 0,
+    programs: 0, lastFrameMs: 0, drawMs: 0, blitMs: 0,
   };
   private gl: THREE.WebGLRenderer | null = null;
   private glCanvas: HTMLCanvasElement | null = null;
@@ -219,15 +221,18 @@ export class PageRenderer {
     // Clean before the draw, so that a draw which asks for another frame (progressive work)
     // stays dirty and is drawn again: its invalidate() lands after this line.
     state.dirty = false;
+    const start = performance.now();
     client.draw(renderer, w, h);
     const calls = renderer.info.render.calls;
     state.ctx ??= client.canvas.getContext('2d', { alpha: false });
     const t0 = performance.now();
+    this.stats.drawMs += t0 - start;
     // GL's viewport origin is bottom-left; in image rows the rectangle is the bottom h rows.
     state.ctx?.drawImage(canvas, 0, canvas.height - h, w, h, 0, 0, w, h);
     this.stats.blitMs += performance.now() - t0;
     this.stats.drawCalls += calls;
-    const per = (this.stats.perWidget[client.renderId] ??= { frames: 0, drawCalls: 0 });
+    this.stats.perWidget[client.renderId] ??= { frames: 0, drawCalls: 0 };
+    const per = this.stats.perWidget[client.renderId]!;
     per.frames++;
     per.drawCalls += calls;
   }

@@ -1,10 +1,11 @@
 /**
  * TS twin of the furnace's ground-truth estimator (shaders/furnace/truth.frag with
- * furnace/sequence.glsl, brdf/integrate/random.glsl, brdf/integrate/basis.glsl and
- * brdf/integrate/samplers.glsl): the same points, scramble, frame, samplers
- * and weights, in float64, over the TS reference BRDF. Used to choose sample counts, to test
- * the estimator against the quadrature reference in Node (tests/unit/furnace-estimator.test.ts)
- * and to compare GPU pixels with (tests/e2e/furnace-widget.spec.ts). Pure: no DOM.
+ * furnace/sequence.glsl): the same points, scramble, frame, samplers and weights, in float64,
+ * over the TS reference BRDF; its building blocks are the TS twins of the shaders' own
+ * (src/brdf/integrate/random.ts, basis.ts, samplers.ts, hammersley.ts). Used to choose sample
+ * counts, to test the estimator against the quadrature reference in Node
+ * (tests/unit/furnace-estimator.test.ts) and to compare GPU pixels with
+ * (tests/e2e/furnace-widget.spec.ts). Pure: no DOM.
  *
  * L_out(v) = integral f_r(v, l) L_env (n.l) dl, split by lobe:
  * - single-scattering specular, GGX visible-normal samples (Heitz 2018, "Sampling the GGX
@@ -17,6 +18,8 @@ import {
   D_GGX, G1_Smith, INV_PI, alphaFromRoughness, evaluateTerms, radicalInverseBase2, resolveModel,
   sampleCosineHemisphere, sampleGGX_VNDF,
 } from '../../brdf/index';
+import { orthonormalBasis } from '../../brdf/integrate/basis';
+import { pcgHash, sobol2Bits } from '../../brdf/integrate/random';
 
 const TWO_32 = 4294967296;
 
@@ -26,44 +29,9 @@ const TWO_32 = 4294967296;
  */
 export const FURNACE_RADIANCE = 1;
 
-/** PCG's LCG multiplier and increment and its output multiplier (Jarzynski and Olano 2020, pcg()). */
-export const PCG_MULTIPLIER = 747796405;
-export const PCG_INCREMENT = 2891336453;
-export const PCG_OUTPUT_MULTIPLIER = 277803737;
-/**
- * The same three as GLSL defines, for shaders/brdf/integrate/random.glsl's pcgHash: part of the
- * defines of every program that hashes (the furnace's, src/gl/furnace/view.ts; the IBL's, iblDefines).
- */
-export const PCG_DEFINES: Readonly<Record<string, string>> = Object.freeze({
-  PCG_MULTIPLIER: `${PCG_MULTIPLIER}u`,
-  PCG_INCREMENT: `${PCG_INCREMENT}u`,
-  PCG_OUTPUT_MULTIPLIER: `${PCG_OUTPUT_MULTIPLIER}u`,
-});
 /** Bits kept of the Sobol' coordinate: float() of a 24-bit integer is exact, and u < 1. */
 export const SOBOL_BITS = 24;
 const SOBOL_SCALE = 2 ** SOBOL_BITS;
-
-/**
- * Sobol' dimension 2 as 32 bits (Kollig and Keller 2002, "Efficient Multidimensional Sampling",
- * Sobol2(); Sobol' 1967): with van der Corput as dimension 1, a (0, 2)-sequence.
- */
-export function sobol2Bits(index: number): number {
-  const i = index >>> 0;
-  let r = 0;
-  let v = 0x80000000; // column b of the generator matrix (Pascal's triangle mod 2)
-  for (let b = 0; b < 32; b++) {
-    if ((i >>> b) & 1) r = (r ^ v) >>> 0;
-    v = (v ^ (v >>> 1)) >>> 0;
-  }
-  return r;
-}
-
-/** PCG hash (Jarzynski and Olano 2020, "Hash Functions for GPU Rendering", JCGT 9(3), pcg()). */
-export function pcgHash(value: number): number {
-  const state = (Math.imul(value >>> 0, PCG_MULTIPLIER) + PCG_INCREMENT) >>> 0;
-  const word = Math.imul(((state >>> ((state >>> 28) + 4)) ^ state) >>> 0, PCG_OUTPUT_MULTIPLIER) >>> 0;
-  return ((word >>> 22) ^ word) >>> 0;
-}
 
 /** The two scramble keys of target pixel (x, y) in a target `width` pixels wide. */
 export function furnaceScrambleKeys(x: number, y: number, width: number): [number, number] {
@@ -81,17 +49,6 @@ export function furnacePoint(i: number, keys: readonly [number, number]): [numbe
   const u1 = Math.fround(radicalInverseBase2((i ^ keys[0]) >>> 0) * TWO_32) / TWO_32;
   const u2 = ((sobol2Bits(i) ^ keys[1]) >>> (32 - SOBOL_BITS)) / SOBOL_SCALE;
   return [u1, u2];
-}
-
-/**
- * Orthonormal basis (t, b, n) around unit n: Duff et al. 2017, "Building an Orthonormal Basis,
- * Revisited", JCGT 6(1), listing 3.
- */
-export function orthonormalBasis(n: Vec3): [Vec3, Vec3, Vec3] {
-  const s = n[2] >= 0 ? 1 : -1;
-  const a = -1 / (s + n[2]);
-  const b = n[0] * n[1] * a;
-  return [[1 + s * n[0] * n[0] * a, s * b, -s * n[0]], [b, s + n[1] * n[1] * a, -n[1]], n];
 }
 
 const toWorld = (basis: [Vec3, Vec3, Vec3], l: Vec3): Vec3 => [

@@ -2,24 +2,22 @@
  * The furnace's heat map of |1 - L_out|: a log scale and its colours, defined once here for the
  * shader (uniforms of shaders/furnace/display.frag) and the DOM legend (a CSS gradient).
  *
- * Colours: five stops of matplotlib's "inferno" (van der Walt and Smith 2015, the perceptually
- * uniform colour maps of matplotlib 2.0; CC0), as sRGB, linearly interpolated in sRGB between
- * stops (close to the 256-entry map at this scale). Dark = no error, bright = large error.
+ * Colours: src/color/colorMaps.ts's INFERNO, interpolated linearly in sRGB between its stops.
+ * Dark = no error, bright = large error.
  */
-import type { Vec3 } from '../../brdf/index';
+import { INFERNO, colorMapCss, sampleColorMap } from '../../color/colorMaps';
+import type { RGB } from '../../color/srgb';
+
+/** What the furnace's panels show (uView of shaders/furnace/display.frag: FURNACE_VIEW_IMAGE, FURNACE_VIEW_HEAT). */
+export const FURNACE_VIEW_MODES = ['image', 'heat-map'] as const;
+export type FurnaceViewMode = (typeof FURNACE_VIEW_MODES)[number];
 
 /** The scale spans |1 - L| from 10^LOG_MIN to 10^LOG_MAX: 1e-4 (far below the 0.005 bar) to 1. */
 export const HEAT_LOG_MIN = -4;
 export const HEAT_LOG_MAX = 0;
 
-/** inferno at 0, 1/4, 1/2, 3/4, 1 (sRGB in [0, 1]). */
-export const HEAT_STOPS: readonly Vec3[] = [
-  [0.001462, 0.000466, 0.013866],
-  [0.3415, 0.062325, 0.429425],
-  [0.735683, 0.215906, 0.330245],
-  [0.978422, 0.557937, 0.034931],
-  [0.988362, 0.998364, 0.644924],
-];
+/** The map's colours (sRGB), stop k at position k / (n - 1): uStops of the display shader. */
+export const HEAT_STOPS: readonly RGB[] = INFERNO.stops;
 
 /** Position in [0, 1] of an error on the scale (the shader's formula). */
 export function heatPosition(error: number): number {
@@ -28,21 +26,13 @@ export function heatPosition(error: number): number {
 }
 
 /** The colour (sRGB) at position t, as the shader interpolates it. */
-export function heatColour(t: number): Vec3 {
-  const x = Math.min(1, Math.max(0, t)) * (HEAT_STOPS.length - 1);
-  const i = Math.min(HEAT_STOPS.length - 2, Math.floor(x));
-  const f = x - i;
-  const a = HEAT_STOPS[i]!;
-  const b = HEAT_STOPS[i + 1]!;
-  return [a[0] + (b[0] - a[0]) * f, a[1] + (b[1] - a[1]) * f, a[2] + (b[2] - a[2]) * f];
+export function heatColour(t: number): RGB {
+  return sampleColorMap(INFERNO, t);
 }
-
-const css = (c: Vec3) => `rgb(${c.map((x) => Math.round(x * 255)).join(' ')})`;
 
 /** The legend's CSS gradient, left = 10^HEAT_LOG_MIN. */
 export function heatGradientCss(): string {
-  const stops = HEAT_STOPS.map((c, i) => `${css(c)} ${((100 * i) / (HEAT_STOPS.length - 1)).toFixed(0)}%`);
-  return `linear-gradient(to right, ${stops.join(', ')})`;
+  return colorMapCss(INFERNO);
 }
 
 /** Legend ticks: each power of ten on the scale, with its position in [0, 1]. */

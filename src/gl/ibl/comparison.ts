@@ -11,14 +11,17 @@
 import * as THREE from 'three';
 import type { GeometryModel, Vec3 } from '../../brdf/index';
 import { energyTable, lookupEnergyLost } from '../../brdf/index';
+import { drawFullscreen } from '../core/fullscreenPass';
+import { floatTarget } from '../core/targets';
+import type { Uniforms } from '../core/uniforms';
 import { getEnergyTexture } from '../material/energyTexture';
-import { COMPARE_SIZE } from './constants';
+import { COMPARE_SIZE, type IblScene } from './constants';
 import { diffuseFresnelTexture } from './diffuseFresnel';
 import type { EnvironmentId } from './environments';
 import type { DfgLut } from './lut';
 import type { EnvironmentGpu, Need, PrefilterSettings } from './pipeline';
-import { drawPass, iblMaterial } from './programs';
-import { sceneGeometry, setSceneUniforms, threeCamera, type IblScene } from './scene';
+import { iblProgram, type IBL_MATERIAL_UNIFORMS } from './programs';
+import { sceneGeometry, setSceneUniforms, threeCamera } from './scene';
 import { luminance } from './equirect';
 
 export type IrradianceMode = 'sh' | 'convolution';
@@ -78,11 +81,9 @@ const MAX_SAMPLES_PER_PASS = 256;
 /** Fixed seed of the ground truth's per-pixel rotations: the same picture every run. */
 export const GROUND_TRUTH_SEED = 0x2545f491;
 
-function floatTarget(depth: boolean): THREE.WebGLRenderTarget {
-  return new THREE.WebGLRenderTarget(COMPARE_SIZE, COMPARE_SIZE, {
-    type: THREE.FloatType, format: THREE.RGBAFormat, depthBuffer: depth,
-    minFilter: THREE.LinearFilter, magFilter: THREE.LinearFilter, generateMipmaps: false,
-  });
+/** A COMPARE_SIZE^2 RGBA32F image, bilinear (the display samples it at canvas resolution). */
+function compareTarget(name: string, depth = false): THREE.WebGLRenderTarget {
+  return floatTarget(COMPARE_SIZE, COMPARE_SIZE, { name: `ibl/compare/${name}`, filter: 'linear', depth });
 }
 
 export function needFor(s: IblSettings): Need {
@@ -99,9 +100,9 @@ function materialKey(s: IblSettings): string {
 }
 
 export class IblComparison {
-  readonly splitSumTarget = floatTarget(false);
-  readonly threeTarget = floatTarget(true);
-  private readonly gtTargets = [floatTarget(false), floatTarget(false)];
+  readonly splitSumTarget = compareTarget('split-sum');
+  readonly threeTarget = compareTarget('three', true);
+  private readonly gtTargets = [compareTarget('ground-truth-a'), compareTarget('ground-truth-b')];
   private gtIndex = 0;
   private gtCount = 0;
   private gtPerPass = 4;
@@ -167,20 +168,20 @@ export class IblComparison {
   }
 
   private renderSplitSum(renderer: THREE.WebGLRenderer, env: EnvironmentGpu, lut: DfgLut, s: IblSettings): void {
-    const m = iblMaterial('iblShade', s.geometry);
-    const u = m.uniforms;
+    const { material, uniforms: u } = iblProgram('iblShade', s.geometry);
     setSceneUniforms(u, s.scene, COMPARE_SIZE, COMPARE_SIZE);
     setMaterialUniforms(u, s);
-    u.uPrefiltered!.value = env.prefilteredChain(s.prefilter)!.value;
-    u.uIrradianceCube!.value = env.irradianceCube(needFor(s).irradiance!)!.value;
-    u.uIrradianceFromSH!.value = s.irradiance === 'sh';
-    u.uDominantDirection!.value = s.dominantDirection;
-    const sh = u.uSH!.value as THREE.Vector3[];
-    env.sh.forEach((c, k) => sh[k]!.set(c[0], c[1], c[2]));
-    u.uDfgLut!.value = lut.texture;
-    u.uDfgLutSize!.value = lut.size;
-    u.uDiffuseFresnel!.value = diffuseFresnelTexture();
-    drawPass(renderer, m, { target: this.splitSumTarget });
+    u.uPrefiltered.value = env.prefilteredChain(s.prefilter)!.value;
+    u.uIrradianceCube.value = env.irradianceCube(needFor(s).irradiance!)!.value;
+    u.uIrradianceFromSH.value = s.irradiance === 'sh';
+    u.uDominantDirection.value = s.dominantDirection;
+    env.sh.forEach((c, k) => {
+      u.uSH.value[k]!.set(c[0], c[1], c[2]);
+    });
+    u.uDfgLut.value = lut.texture;
+    u.uDfgLutSize.value = lut.size;
+    u.uDiffuseFresnel.value = diffuseFresnelTexture();
+    drawFullscreen(renderer, material, { target: this.splitSumTarget });
     renderer.readRenderTargetPixels(this.splitSumTarget, 0, 0, COMPARE_SIZE, COMPARE_SIZE, this.images.splitSum);
   }
 
@@ -231,22 +232,21 @@ export class IblComparison {
   }
 
   private groundTruthPass(renderer: THREE.WebGLRenderer, env: EnvironmentGpu, s: IblSettings, count: number): void {
-    const m = iblMaterial('groundTruth', s.geometry);
-    const u = m.uniforms;
+    const { material, uniforms: u } = iblProgram('groundTruth', s.geometry);
     setSceneUniforms(u, s.scene, COMPARE_SIZE, COMPARE_SIZE);
     setMaterialUniforms(u, s);
-    u.uEquirect!.value = env.equirect;
-    u.uMarginalCdf!.value = env.marginal;
-    u.uConditionalCdf!.value = env.conditional;
-    u.uEnvNorm!.value = env.tables.norm;
-    u.uSeed!.value = GROUND_TRUTH_SEED;
+    u.uEquirect.value = env.equirect;
+    u.uMarginalCdf.value = env.marginal;
+    u.uConditionalCdf.value = env.conditional;
+    u.uEnvNorm.value = env.tables.norm;
+    u.uSeed.value = GROUND_TRUTH_SEED;
     const from = this.gtTargets[this.gtIndex]!;
     const to = this.gtTargets[1 - this.gtIndex]!;
-    u.uPrevious!.value = from.texture;
-    u.uSampleStart!.value = this.gtCount;
-    u.uSampleCount!.value = count;
+    u.uPrevious.value = from.texture;
+    u.uSampleStart.value = this.gtCount;
+    u.uSampleCount.value = count;
     const t0 = performance.now();
-    drawPass(renderer, m, { target: to });
+    drawFullscreen(renderer, material, { target: to });
     renderer.readRenderTargetPixels(to, 0, 0, COMPARE_SIZE, COMPARE_SIZE, this.images.groundTruth);
     const ms = performance.now() - t0;
     this.gtIndex = 1 - this.gtIndex;
@@ -346,12 +346,13 @@ function emptyState(): ComparisonState {
   };
 }
 
-function setMaterialUniforms(u: Record<string, THREE.IUniform>, s: IblSettings): void {
-  (u.uAlbedo!.value as THREE.Vector3).set(s.albedo[0], s.albedo[1], s.albedo[2]);
-  u.uMetallic!.value = s.metallic;
-  u.uRoughness!.value = s.roughness;
-  u.uMultiScatter!.value = s.multiScatter;
-  u.uIblEnergyTable!.value = getEnergyTexture(s.geometry);
+/** The material uniforms iblShade.frag and groundTruth.frag share. */
+function setMaterialUniforms(u: Uniforms<typeof IBL_MATERIAL_UNIFORMS>, s: IblSettings): void {
+  u.uAlbedo.value.set(s.albedo[0], s.albedo[1], s.albedo[2]);
+  u.uMetallic.value = s.metallic;
+  u.uRoughness.value = s.roughness;
+  u.uMultiScatter.value = s.multiScatter;
+  u.uIblEnergyTable.value = getEnergyTexture(s.geometry);
   // 1 - E_avg from the same table the texture holds (src/brdf energy.ts): a per-draw constant.
-  u.uEnergyLossAvg!.value = lookupEnergyLost(energyTable(s.geometry), Math.min(1, Math.max(0, s.roughness)));
+  u.uEnergyLossAvg.value = lookupEnergyLost(energyTable(s.geometry), Math.min(1, Math.max(0, s.roughness)));
 }

@@ -1,8 +1,10 @@
 /**
- * The one definition of every constant of the IBL pipeline. GLSL gets them as generated defines
- * (iblDefines in src/gl/ibl/programs.ts, written into every shaders/ibl program); no shader
- * repeats one of these numbers as a literal.
+ * The one definition of every constant of the IBL pipeline. Pure: no three.js. GLSL gets the
+ * ones its shaders read as generated defines (IBL_*, SH_K*, DISPLAY_*: src/gl/core/glslConstants.ts
+ * names them); no shader repeats one of these numbers as a literal.
  */
+import { ERROR_RAMP, colorMapCss, type ColorMap } from '../../color/colorMaps';
+import { REC709_LUMINANCE } from '../../color/luminance';
 
 /** Side of a face of the environment cube map, level 0 (a 512 x 256 map has about as many texels). */
 export const ENV_CUBE_SIZE = 128;
@@ -61,10 +63,8 @@ export const COMPARE_SIZE = 160;
 export const ANALYTIC_ENV_WIDTH = 512;
 export const ANALYTIC_ENV_HEIGHT = 256;
 
-/** Rec. 709 luminance weights (ITU-R BT.709-6, item 3.3): importance of a texel to sample. */
-export const LUMA_R = 0.2126;
-export const LUMA_G = 0.7152;
-export const LUMA_B = 0.0722;
+/** Rec. 709 luminance weights (src/color/luminance.ts): importance of a texel to sample. */
+export const [LUMA_R, LUMA_G, LUMA_B] = REC709_LUMINANCE;
 
 /**
  * Real spherical harmonics normalisation constants, bands 0..2 (Ramamoorthi and Hanrahan 2001,
@@ -87,12 +87,21 @@ export const SH_A1 = (2 * Math.PI) / 3;
 export const SH_A2 = Math.PI / 4;
 
 /**
- * The heat-map ramp, sRGB (display) colours, low to high: dark blue, teal, yellow-green, yellow,
- * white. Monotonic in lightness, so the order reads without colour. The shader gets it as a
- * uniform array and the legend as a CSS gradient (heatRampCss), from this one list.
+ * The heat-map ramp of the comparisons (src/color/colorMaps.ts ERROR_RAMP). The shader gets its
+ * stops as a uniform array and the legend as a CSS gradient (heatRampCss), from this one map.
  */
-export const HEAT_RAMP_HEX = ['#0d0887', '#2a788e', '#7ad151', '#fde725', '#ffffff'] as const;
+export const HEAT_RAMP: ColorMap = ERROR_RAMP;
 
 export function heatRampCss(): string {
-  return `linear-gradient(to right, ${HEAT_RAMP_HEX.join(', ')})`;
+  return colorMapCss(HEAT_RAMP);
 }
+
+/** What shaders/ibl/iblDisplay.frag draws (uMode); GLSL compares it with DISPLAY_<MODE>. */
+export const DISPLAY_MODES = [
+  'compare', 'heat', 'cube', 'cube-irradiance', 'sh', 'irradiance-difference', 'equirect', 'lut',
+] as const;
+export type DisplayMode = (typeof DISPLAY_MODES)[number];
+
+/** The scenes shaders/ibl/scene.glsl traces (uScene); GLSL compares it with IBL_SCENE_<SCENE>. */
+export const IBL_SCENES = ['sphere', 'floor'] as const;
+export type IblScene = (typeof IBL_SCENES)[number];

@@ -3,12 +3,13 @@
  * 1 - F = (1 - F0)(1 - Fc), Fc = (1 - v.h)^5 (Schlick 1994, eq. 15), so in a uniform
  * environment
  *   integral (1 - F) cos / pi dl = (1 - F0)(1 - c(mu)),   c(mu) = (1/pi) integral Fc(v.h) (n.l) dl,
- * a function of n.v alone (shaders/ibl/splitSum.glsl). Computed here by Gauss-Legendre
+ * a function of n.v alone (shaders/ibl/splitSumShade.glsl). Computed here by Gauss-Legendre
  * quadrature over the hemisphere of l, tabulated at mu_i = i / (N - 1) and interpolated linearly
  * (lookupDiffuseFresnel; GLSL twin diffuseFresnelLookup).
  */
 import * as THREE from 'three';
 import { gaussLegendre, TABLE_MIN_NDOTV } from '../../brdf/index';
+import { floatDataTexture } from '../core/targets';
 import { DIFFUSE_FRESNEL_TABLE_SIZE } from './constants';
 
 const PANELS = 4;
@@ -72,14 +73,7 @@ let texture: THREE.DataTexture | null = null;
 /** The table as an N x 1 R32F texture (texelFetch only, so NEAREST keeps it complete). */
 export function diffuseFresnelTexture(): THREE.DataTexture {
   if (!texture) {
-    texture = new THREE.DataTexture(diffuseFresnelTable(), DIFFUSE_FRESNEL_TABLE_SIZE, 1, THREE.RedFormat, THREE.FloatType);
-    texture.minFilter = THREE.NearestFilter;
-    texture.magFilter = THREE.NearestFilter;
-    texture.generateMipmaps = false;
-    texture.flipY = false;
-    texture.colorSpace = THREE.NoColorSpace;
-    texture.name = 'ibl/diffuse-fresnel';
-    texture.needsUpdate = true;
+    texture = floatDataTexture(diffuseFresnelTable(), DIFFUSE_FRESNEL_TABLE_SIZE, 1, THREE.RedFormat, { name: 'ibl/diffuse-fresnel' });
   }
   return texture;
 }

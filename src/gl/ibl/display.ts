@@ -1,14 +1,16 @@
 /**
- * The pictures of <pbr-ibl>, each one display pass (shaders/ibl/display.frag) into the widget's
+ * The pictures of <pbr-ibl>, each one display pass (shaders/ibl/iblDisplay.frag) into the widget's
  * rectangle of the page canvas: the shared renderer has already set the viewport. Radiance goes
  * through exposure, tone mapping and sRGB; differences through the heat-map ramp.
  */
 import * as THREE from 'three';
 import type { Vec3 } from '../../brdf/index';
+import { drawFullscreen } from '../core/fullscreenPass';
+import { toneMappingId, type ToneMapping } from '../core/toneMapping';
 import { BACKGROUND } from '../material/view';
-import { TONE_MAPPINGS, type ToneMapping } from '../material/programs';
-import { displayModeId, drawPass, iblMaterial, type DisplayMode } from './programs';
-import { setSceneUniforms, type IblScene } from './scene';
+import type { DisplayMode, IblScene } from './constants';
+import { displayModeId, iblProgram, type IblProgramOf } from './programs';
+import { setSceneUniforms } from './scene';
 
 export interface DisplayOptions {
   width: number;
@@ -24,15 +26,21 @@ export interface DisplayOptions {
 const background = new THREE.Color(BACKGROUND);
 const backgroundSrgb = background.getRGB({ r: 0, g: 0, b: 0 }, THREE.SRGBColorSpace);
 
-function setup(mode: DisplayMode, o: DisplayOptions): THREE.RawShaderMaterial {
-  const m = iblMaterial('display', 'schlick-ggx');
-  const u = m.uniforms;
-  u.uMode!.value = displayModeId(mode);
+type Display = IblProgramOf<'display'>;
+
+function setup(mode: DisplayMode, o: DisplayOptions): Display {
+  const p = iblProgram('display', 'schlick-ggx');
+  const u = p.uniforms;
+  u.uMode.value = displayModeId(mode);
   setSceneUniforms(u, o.scene, o.width, o.height);
-  (u.uBackground!.value as THREE.Vector3).set(backgroundSrgb.r, backgroundSrgb.g, backgroundSrgb.b);
-  u.uExposure!.value = o.exposure;
-  u.uToneMapping!.value = TONE_MAPPINGS.indexOf(o.toneMapping);
-  return m;
+  u.uBackground.value.set(backgroundSrgb.r, backgroundSrgb.g, backgroundSrgb.b);
+  u.uExposure.value = o.exposure;
+  u.uToneMapping.value = toneMappingId(o.toneMapping);
+  return p;
+}
+
+function draw(renderer: THREE.WebGLRenderer, p: Display): void {
+  drawFullscreen(renderer, p.material, { target: null });
 }
 
 export interface ImagePair {
@@ -46,35 +54,35 @@ export interface ImagePair {
 
 /** A left of the split line, B right of it (split in [0, 1]; 0 or 1 shows one image alone). */
 export function drawCompare(renderer: THREE.WebGLRenderer, o: DisplayOptions, p: ImagePair, split: number): void {
-  const m = setup('compare', o);
-  setPair(m, p);
-  m.uniforms.uSplit!.value = split;
-  drawPass(renderer, m, { target: null });
+  const d = setup('compare', o);
+  setPair(d, p);
+  d.uniforms.uSplit.value = split;
+  draw(renderer, d);
 }
 
 /** max over RGB of |A - B| through the ramp, heatMax at the top. */
 export function drawHeat(renderer: THREE.WebGLRenderer, o: DisplayOptions, p: ImagePair, heatMax: number): void {
-  const m = setup('heat', o);
-  setPair(m, p);
-  m.uniforms.uHeatMax!.value = heatMax > 0 ? heatMax : 1;
-  drawPass(renderer, m, { target: null });
+  const d = setup('heat', o);
+  setPair(d, p);
+  d.uniforms.uHeatMax.value = heatMax > 0 ? heatMax : 1;
+  draw(renderer, d);
 }
 
-function setPair(m: THREE.RawShaderMaterial, p: ImagePair): void {
-  const u = m.uniforms;
-  u.uImageA!.value = p.a;
-  u.uScaleA!.value = p.scaleA;
-  u.uImageB!.value = p.b;
-  u.uScaleB!.value = p.scaleB;
-  u.uMask!.value = p.mask;
+function setPair(d: Display, p: ImagePair): void {
+  const u = d.uniforms;
+  u.uImageA.value = p.a;
+  u.uScaleA.value = p.scaleA;
+  u.uImageB.value = p.b;
+  u.uScaleB.value = p.scaleB;
+  u.uMask.value = p.mask;
 }
 
 /** A cube map at one mip level as a latitude-longitude image (v up, u = three.js's equirectUv). */
 export function drawCube(renderer: THREE.WebGLRenderer, o: DisplayOptions, cube: THREE.CubeTexture, lod: number): void {
-  const m = setup('cube', o);
-  m.uniforms.uCube!.value = cube;
-  m.uniforms.uLod!.value = lod;
-  drawPass(renderer, m, { target: null });
+  const d = setup('cube', o);
+  d.uniforms.uCube.value = cube;
+  d.uniforms.uLod.value = lod;
+  draw(renderer, d);
 }
 
 export type IrradianceView = 'sh' | 'convolution' | 'difference';
@@ -82,27 +90,28 @@ export type IrradianceView = 'sh' | 'convolution' | 'difference';
 /** Irradiance / pi, from SH or from the convolved cube, or |SH - convolution| / pi on the ramp. */
 export function drawIrradiance(renderer: THREE.WebGLRenderer, o: DisplayOptions, view: IrradianceView, sh: readonly Vec3[], cube: THREE.CubeTexture, heatMax: number): void {
   const mode: DisplayMode = view === 'sh' ? 'sh' : view === 'convolution' ? 'cube-irradiance' : 'irradiance-difference';
-  const m = setup(mode, o);
-  const u = m.uniforms;
-  const coefficients = u.uSH!.value as THREE.Vector3[];
-  sh.forEach((c, k) => coefficients[k]!.set(c[0], c[1], c[2]));
-  u.uCube!.value = cube;
-  u.uHeatMax!.value = heatMax > 0 ? heatMax : 1;
-  drawPass(renderer, m, { target: null });
+  const d = setup(mode, o);
+  const u = d.uniforms;
+  sh.forEach((c, k) => {
+    u.uSH.value[k]!.set(c[0], c[1], c[2]);
+  });
+  u.uCube.value = cube;
+  u.uHeatMax.value = heatMax > 0 ? heatMax : 1;
+  draw(renderer, d);
 }
 
 export function drawEquirect(renderer: THREE.WebGLRenderer, o: DisplayOptions, equirect: THREE.Texture): void {
-  const m = setup('equirect', o);
-  m.uniforms.uEquirect!.value = equirect;
-  drawPass(renderer, m, { target: null });
+  const d = setup('equirect', o);
+  d.uniforms.uEquirect.value = equirect;
+  draw(renderer, d);
 }
 
 /** The DFG LUT: scale in red, bias in green, n.v along x, roughness up y (no tone mapping). */
 export function drawLut(renderer: THREE.WebGLRenderer, o: DisplayOptions, lut: THREE.Texture, size: number): void {
-  const m = setup('lut', o);
-  m.uniforms.uLut!.value = lut;
-  m.uniforms.uLutSize!.value = size;
-  drawPass(renderer, m, { target: null });
+  const d = setup('lut', o);
+  d.uniforms.uLut.value = lut;
+  d.uniforms.uLutSize.value = size;
+  draw(renderer, d);
 }
 
 /** Nothing to show yet: the background. */

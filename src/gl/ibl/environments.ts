@@ -61,9 +61,6 @@ export function decodeExr(buffer: ArrayBuffer): EquirectImage {
 
 // ---- analytic environments ---------------------------------------------------------------
 
-/** Radiance of the furnace: 1 in every channel, every direction (src/gl/furnace/estimator.ts). */
-export { FURNACE_RADIANCE };
-
 /** The sun of 'sun-sky': where it is, how big, how bright. */
 export const SUN = {
   azimuthDeg: 150,

@@ -1,19 +1,21 @@
 /**
  * The DFG LUT (scale, bias) of the split sum. The widget uses the page's one LUT per geometry
  * model, src/gl/lut/dfgLut.ts's getDfgLut (shared with every other widget); the texture holds node
- * values at n.v = i / (N - 1), roughness = j / (N - 1), sampled with dfgLookup (splitSum.glsl).
+ * values at n.v = i / (N - 1), roughness = j / (N - 1), sampled with dfgLookup (shaders/brdf/integrate/lutCoords.glsl).
  *
- * `buildDfgLut` renders the same shader, shaders/ibl/dfgLut.frag, at any size, sample count and
+ * `buildDfgLut` renders the same shader, shaders/lut/dfgLut.frag, at any size, sample count and
  * strategy, timed: the benchmark's entry.
  */
-import * as THREE from 'three';
+import type * as THREE from 'three';
 import type { GeometryModel } from '../../brdf/index';
+import { drawFullscreen } from '../core/fullscreenPass';
+import { createProgram, programCache } from '../core/programs';
 import { buildShader } from '../core/shaderLoader';
+import { floatTarget } from '../core/targets';
+import { defineUniforms } from '../core/uniforms';
 import { dfgLutDefines, type DfgLutStrategy } from '../lut/defines';
-import { drawPass } from './programs';
-import { syncRead } from './timing';
 import { DFG_LUT_DEFAULT_SIZE, getDfgLut } from '../lut/dfgLut';
-
+import { syncRead } from './timing';
 
 export type LutStrategy = DfgLutStrategy;
 
@@ -37,35 +39,26 @@ export interface DfgLut {
   options: DfgLutOptions | null;
 }
 
-const materials = new Map<string, THREE.RawShaderMaterial>();
+/** shaders/lut/dfgLut.frag reads no uniform. */
+const NO_UNIFORMS = defineUniforms({});
 
 function lutMaterial(o: DfgLutOptions): THREE.RawShaderMaterial {
   const key = `${o.geometry}/${o.size}/${o.samples}/${o.strategy}/${o.dominantDirection !== false}`;
-  let m = materials.get(key);
-  if (!m) {
-    const defines = dfgLutDefines(o);
-    m = new THREE.RawShaderMaterial({
-      name: `pbr-ibl dfgLut ${key}`,
-      glslVersion: THREE.GLSL3,
-      vertexShader: buildShader('fullscreen.vert', { stage: 'vertex' }).body,
-      fragmentShader: buildShader('ibl/dfgLut.frag', { stage: 'fragment', defines }).body,
-      depthTest: false,
-      depthWrite: false,
-    });
-    materials.set(key, m);
-  }
-  return m;
+  return programCache.get(`pbr-ibl dfgLut ${key}`, (name) =>
+    createProgram(name, {
+      vertex: buildShader('fullscreen.vert', { stage: 'vertex' }),
+      fragment: buildShader('lut/dfgLut.frag', { stage: 'fragment', defines: dfgLutDefines(o) }),
+      uniforms: NO_UNIFORMS,
+      pass: true,
+    }),
+  ).material;
 }
 
-/** Render a DFG LUT with shaders/ibl/dfgLut.frag into a new float target (the caller owns it). */
+/** Render a DFG LUT with shaders/lut/dfgLut.frag into a new float target (the caller owns it). */
 export function buildDfgLut(renderer: THREE.WebGLRenderer, o: DfgLutOptions): { target: THREE.WebGLRenderTarget; ms: number } {
-  const target = new THREE.WebGLRenderTarget(o.size, o.size, {
-    type: THREE.FloatType, format: THREE.RGBAFormat, depthBuffer: false,
-    minFilter: THREE.LinearFilter, magFilter: THREE.LinearFilter, generateMipmaps: false,
-  });
-  target.texture.name = `dfg-lut/${o.geometry}/${o.size}`;
+  const target = floatTarget(o.size, o.size, { name: `dfg-lut/${o.geometry}/${o.size}`, filter: 'linear' });
   const t0 = performance.now();
-  drawPass(renderer, lutMaterial(o), { target });
+  drawFullscreen(renderer, lutMaterial(o), { target });
   syncRead(renderer, target);
   return { target, ms: performance.now() - t0 };
 }

@@ -12,19 +12,19 @@
  */
 import * as THREE from 'three';
 import type { Vec3 } from '../../brdf/index';
+import { drawFullscreen } from '../core/fullscreenPass';
+import { floatCubeTarget, floatDataTexture } from '../core/targets';
 import {
   ENV_CUBE_SIZE, IRRADIANCE_CUBE_SIZE, PREFILTER_LEVELS, levelRoughness, prefilterSamplesAt,
 } from './constants';
-
-export { levelRoughness, roughnessToLod } from './constants';
+import { buildSamplingTables, type EquirectImage, type SamplingTables } from './equirect';
+import type { EnvironmentId } from './environments';
+import { iblProgram } from './programs';
+import { irradianceCoefficients, projectSH9 } from './sh9';
+import { syncRead } from './timing';
 
 /** Levels of the environment cube: ENV_CUBE_SIZE down to 1 x 1. */
 export const ENV_CUBE_LEVELS = Math.log2(ENV_CUBE_SIZE) + 1;
-import { buildSamplingTables, type EquirectImage, type SamplingTables } from './equirect';
-import type { EnvironmentId } from './environments';
-import { drawPass, iblMaterial } from './programs';
-import { irradianceCoefficients, projectSH9 } from './sh9';
-import { syncRead } from './timing';
 
 export type PrefilterStrategy = 'ndf' | 'vndf';
 
@@ -61,33 +61,6 @@ export function irradianceKey(s: IrradianceSettings): string {
   return `${s.fis ? 'fis' : 'nofis'}/${s.samples}`;
 }
 
-function floatTexture(data: Float32Array, w: number, h: number, format: THREE.PixelFormat, name: string, linear = false): THREE.DataTexture {
-  const t = new THREE.DataTexture(data, w, h, format, THREE.FloatType);
-  t.minFilter = linear ? THREE.LinearFilter : THREE.NearestFilter;
-  t.magFilter = linear ? THREE.LinearFilter : THREE.NearestFilter;
-  t.generateMipmaps = false;
-  t.flipY = false;
-  t.wrapS = THREE.ClampToEdgeWrapping;
-  t.wrapT = THREE.ClampToEdgeWrapping;
-  t.colorSpace = THREE.NoColorSpace;
-  t.name = name;
-  t.needsUpdate = true;
-  return t;
-}
-
-function cubeTarget(size: number, mips: 'none' | number, name: string): THREE.WebGLCubeRenderTarget {
-  const target = new THREE.WebGLCubeRenderTarget(size, {
-    type: THREE.FloatType, format: THREE.RGBAFormat, depthBuffer: false,
-    generateMipmaps: false,
-    minFilter: mips === 'none' ? THREE.LinearFilter : THREE.LinearMipmapLinearFilter,
-    magFilter: THREE.LinearFilter,
-  });
-  // A custom mip chain: three.js makes one framebuffer per level and limits TEXTURE_MAX_LEVEL.
-  if (typeof mips === 'number') (target.texture as unknown as { mipmaps: unknown[] }).mipmaps = Array.from({ length: mips }, () => ({}));
-  target.texture.name = name;
-  return target;
-}
-
 /** How often each precomputation ran on this page (shared work runs once per environment and settings). */
 export const pipelineStats = { environments: 0, prefilteredChains: 0, irradianceCubes: 0, pmrems: 0 };
 
@@ -121,11 +94,11 @@ export class EnvironmentGpu {
     this.shMs = performance.now() - t0;
     this.tables = buildSamplingTables(image);
     const { width: W, height: H } = image;
-    this.equirect = floatTexture(image.data, W, H, THREE.RGBAFormat, `ibl/${id}/equirect`);
-    this.equirectForThree = floatTexture(image.data, W, H, THREE.RGBAFormat, `ibl/${id}/equirect-three`, true);
+    this.equirect = floatDataTexture(image.data, W, H, THREE.RGBAFormat, { name: `ibl/${id}/equirect` });
+    this.equirectForThree = floatDataTexture(image.data, W, H, THREE.RGBAFormat, { name: `ibl/${id}/equirect-three`, filter: 'linear' });
     this.equirectForThree.mapping = THREE.EquirectangularReflectionMapping;
-    this.marginal = floatTexture(this.tables.marginal, H, 1, THREE.RedFormat, `ibl/${id}/marginal-cdf`);
-    this.conditional = floatTexture(this.tables.conditional, W, H, THREE.RedFormat, `ibl/${id}/conditional-cdf`);
+    this.marginal = floatDataTexture(this.tables.marginal, H, 1, THREE.RedFormat, { name: `ibl/${id}/marginal-cdf` });
+    this.conditional = floatDataTexture(this.tables.conditional, W, H, THREE.RedFormat, { name: `ibl/${id}/conditional-cdf` });
   }
 
   get environmentCube(): THREE.CubeTexture | null {
@@ -179,7 +152,7 @@ export class EnvironmentGpu {
     const key = prefilterKey(need.prefilter);
     let job = this.prefiltered.get(key);
     if (!job) {
-      job = { target: cubeTarget(ENV_CUBE_SIZE, PREFILTER_LEVELS, `ibl/${this.id}/prefiltered/${key}`), levelsDone: 0, ms: 0 };
+      job = { target: floatCubeTarget(ENV_CUBE_SIZE, { name: `ibl/${this.id}/prefiltered/${key}`, levels: PREFILTER_LEVELS }), levelsDone: 0, ms: 0 };
       this.prefiltered.set(key, job);
     }
     if (job.levelsDone < PREFILTER_LEVELS) {
@@ -197,25 +170,25 @@ export class EnvironmentGpu {
 
   /** Equirect -> cube (level 0 of a scratch cube), then every level of the FIS source from it. */
   private buildBase(renderer: THREE.WebGLRenderer): void {
-    const level0 = cubeTarget(ENV_CUBE_SIZE, 'none', `ibl/${this.id}/environment-level0`);
-    const target = cubeTarget(ENV_CUBE_SIZE, ENV_CUBE_LEVELS, `ibl/${this.id}/environment`);
-    const convert = iblMaterial('equirectToCube', 'schlick-ggx');
-    const down = iblMaterial('downsample', 'schlick-ggx');
+    const level0 = floatCubeTarget(ENV_CUBE_SIZE, { name: `ibl/${this.id}/environment-level0` });
+    const target = floatCubeTarget(ENV_CUBE_SIZE, { name: `ibl/${this.id}/environment`, levels: ENV_CUBE_LEVELS });
+    const convert = iblProgram('equirectToCube', 'schlick-ggx');
+    const down = iblProgram('downsample', 'schlick-ggx');
     const t0 = performance.now();
-    convert.uniforms.uEquirect!.value = this.equirect;
-    convert.uniforms.uSize!.value = ENV_CUBE_SIZE;
+    convert.uniforms.uEquirect.value = this.equirect;
+    convert.uniforms.uSize.value = ENV_CUBE_SIZE;
     for (let face = 0; face < 6; face++) {
-      convert.uniforms.uFace!.value = face;
-      drawPass(renderer, convert, { target: level0, face });
+      convert.uniforms.uFace.value = face;
+      drawFullscreen(renderer, convert.material, { target: level0, face });
     }
-    down.uniforms.uSource!.value = level0.texture;
-    down.uniforms.uSourceSize!.value = ENV_CUBE_SIZE;
+    down.uniforms.uSource.value = level0.texture;
+    down.uniforms.uSourceSize.value = ENV_CUBE_SIZE;
     for (let level = 0; level < ENV_CUBE_LEVELS; level++) {
       const size = ENV_CUBE_SIZE >> level;
-      down.uniforms.uFactor!.value = 1 << level;
+      down.uniforms.uFactor.value = 1 << level;
       for (let face = 0; face < 6; face++) {
-        down.uniforms.uFace!.value = face;
-        drawPass(renderer, down, { target, face, level, size: [size, size] });
+        down.uniforms.uFace.value = face;
+        drawFullscreen(renderer, down.material, { target, face, level, size: [size, size] });
       }
     }
     syncRead(renderer, target, 0);
@@ -226,20 +199,19 @@ export class EnvironmentGpu {
   }
 
   private prefilterLevel(renderer: THREE.WebGLRenderer, target: THREE.WebGLCubeRenderTarget, level: number, s: PrefilterSettings): number {
-    const m = iblMaterial('prefilter', 'schlick-ggx');
-    const u = m.uniforms;
+    const { material, uniforms: u } = iblProgram('prefilter', 'schlick-ggx');
     const size = Math.max(1, ENV_CUBE_SIZE >> level);
-    u.uEnvironment!.value = this.base!.texture;
-    u.uSize!.value = size;
-    u.uRoughness!.value = levelRoughness(level);
+    u.uEnvironment.value = this.base!.texture;
+    u.uSize.value = size;
+    u.uRoughness.value = levelRoughness(level);
     // Level 0 is the mirror (r = 0): one sample along R reads the environment itself.
-    u.uSamples!.value = prefilterSamplesAt(level, s.samples);
-    u.uVndf!.value = s.strategy === 'vndf';
-    u.uFis!.value = s.fis && level > 0;
+    u.uSamples.value = prefilterSamplesAt(level, s.samples);
+    u.uVndf.value = s.strategy === 'vndf';
+    u.uFis.value = s.fis && level > 0;
     const t0 = performance.now();
     for (let face = 0; face < 6; face++) {
-      u.uFace!.value = face;
-      drawPass(renderer, m, { target, face, level, size: [size, size] });
+      u.uFace.value = face;
+      drawFullscreen(renderer, material, { target, face, level, size: [size, size] });
     }
     // three.js reads level 0 of a custom chain; any read waits for every draw issued before it.
     syncRead(renderer, target, 0);
@@ -247,17 +219,16 @@ export class EnvironmentGpu {
   }
 
   private buildIrradiance(renderer: THREE.WebGLRenderer, s: IrradianceSettings): Timed<THREE.WebGLCubeRenderTarget> {
-    const target = cubeTarget(IRRADIANCE_CUBE_SIZE, 'none', `ibl/${this.id}/irradiance/${irradianceKey(s)}`);
-    const m = iblMaterial('irradiance', 'schlick-ggx');
-    const u = m.uniforms;
-    u.uEnvironment!.value = this.base!.texture;
-    u.uSize!.value = IRRADIANCE_CUBE_SIZE;
-    u.uSamples!.value = s.samples;
-    u.uFis!.value = s.fis;
+    const target = floatCubeTarget(IRRADIANCE_CUBE_SIZE, { name: `ibl/${this.id}/irradiance/${irradianceKey(s)}` });
+    const { material, uniforms: u } = iblProgram('irradiance', 'schlick-ggx');
+    u.uEnvironment.value = this.base!.texture;
+    u.uSize.value = IRRADIANCE_CUBE_SIZE;
+    u.uSamples.value = s.samples;
+    u.uFis.value = s.fis;
     const t0 = performance.now();
     for (let face = 0; face < 6; face++) {
-      u.uFace!.value = face;
-      drawPass(renderer, m, { target, face });
+      u.uFace.value = face;
+      drawFullscreen(renderer, material, { target, face });
     }
     syncRead(renderer, target, 0);
     pipelineStats.irradianceCubes++;

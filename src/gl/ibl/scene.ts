@@ -7,9 +7,10 @@
  */
 import * as THREE from 'three';
 import type { Vec3 } from '../../brdf/index';
+import type { Uniforms } from '../core/uniforms';
 import { CAMERA_DISTANCE, FOV_DEG, directionFromAngles, raySphere, type SurfaceHit } from '../material/view';
-
-export type IblScene = 'sphere' | 'floor';
+import { IBL_SCENES, type IblScene } from './constants';
+import type { IBL_SCENE_UNIFORMS } from './programs';
 
 /**
  * Half the side of the floor square (y = 0): large enough that its far edge is within a pixel
@@ -77,17 +78,17 @@ export function tracePixel(scene: IblScene, x: number, y: number, w: number, h: 
   return { point: p, n: [0, 1, 0], v: [-d[0], -d[1], -d[2]] };
 }
 
-/** Scene uniforms of iblShade.frag / groundTruth.frag for an image of w x h pixels. */
-export function setSceneUniforms(u: Record<string, THREE.IUniform>, scene: IblScene, w: number, h: number): void {
+/** Scene uniforms of iblShade.frag, groundTruth.frag and iblDisplay.frag for an image of w x h pixels. */
+export function setSceneUniforms(u: Uniforms<typeof IBL_SCENE_UNIFORMS>, scene: IblScene, w: number, h: number): void {
   const c = cameraPose(scene);
-  (u.uCameraPosition!.value as THREE.Vector3).set(...c.position);
-  (u.uCameraRight!.value as THREE.Vector3).set(...c.right);
-  (u.uCameraUp!.value as THREE.Vector3).set(...c.up);
-  (u.uCameraForward!.value as THREE.Vector3).set(...c.forward);
-  u.uTanHalfFov!.value = c.tanHalfFov;
-  (u.uViewSize!.value as THREE.Vector2).set(w, h);
-  u.uScene!.value = scene === 'floor' ? 1 : 0;
-  u.uFloorHalfSize!.value = FLOOR_HALF_SIZE;
+  u.uCameraPosition.value.set(...c.position);
+  u.uCameraRight.value.set(...c.right);
+  u.uCameraUp.value.set(...c.up);
+  u.uCameraForward.value.set(...c.forward);
+  u.uTanHalfFov.value = c.tanHalfFov;
+  u.uViewSize.value.set(w, h);
+  u.uScene.value = IBL_SCENES.indexOf(scene);
+  u.uFloorHalfSize.value = FLOOR_HALF_SIZE;
 }
 
 let sphere: THREE.BufferGeometry | null = null;

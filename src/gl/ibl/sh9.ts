@@ -64,21 +64,3 @@ export function shIrradiance(E: readonly Vec3[], n: Vec3): Vec3 {
   }
   return out;
 }
-
-/** Irradiance at n by direct summation over the texels: integral L max(0, n.w) dw (for tests). */
-export function irradianceBySum(image: EquirectImage, n: Vec3): Vec3 {
-  const out: [number, number, number] = [0, 0, 0];
-  for (let j = 0; j < image.height; j++) {
-    const omega = texelSolidAngle(j, image.width, image.height);
-    for (let i = 0; i < image.width; i++) {
-      const d = texelDirection(image, i, j);
-      const c = d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
-      if (c <= 0) continue;
-      const k = (j * image.width + i) * 4;
-      out[0] += image.data[k]! * c * omega;
-      out[1] += image.data[k + 1]! * c * omega;
-      out[2] += image.data[k + 2]! * c * omega;
-    }
-  }
-  return out;
-}

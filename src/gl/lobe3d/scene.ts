@@ -1,6 +1,6 @@
 /**
  * The three.js scene of the 3D lobe view of <pbr-lobe>: the surface r(l) * l of src/plots/lobe3d.ts
- * coloured by value (viridis), the surface disk, and n, v and the mirror direction as arrows,
+ * coloured by value (viridis, src/color/colorMaps.ts), the surface disk, and n, v and the mirror direction as arrows,
  * seen by an orbiting camera. Rendered through the page's one renderer (src/gl/core/renderer.ts): the
  * widget owns the canvas and the RenderClient; this class owns the scene.
  *
@@ -11,24 +11,7 @@ import * as THREE from 'three';
 import type { Vec3 } from '../../brdf';
 import type { LobeMesh } from '../../plots/lobe3d';
 import { BACKGROUND, directionFromAngles } from '../material/view';
-import { hexToSrgb } from '../../color/srgb';
-
-/**
- * Viridis at t = 0, 1/8, ..., 1 (sRGB): perceptually uniform and readable in greyscale and by
- * colour-blind readers (Smith and van der Walt 2015, "A Better Default Colormap for Matplotlib",
- * SciPy 2015; the values are matplotlib's `viridis` table at those points).
- */
-const VIRIDIS_STOPS = ['#440154', '#472c7a', '#3b518b', '#2c718e', '#21908d', '#27ad81', '#5cc863', '#aadc32', '#fde725'] as const;
-
-/** Piecewise-linear interpolation of the viridis stops in sRGB: t in [0, 1] -> [r, g, b] in [0, 1]. */
-export function viridis(t: number): [number, number, number] {
-  const x = Math.min(1, Math.max(0, Number.isFinite(t) ? t : 0)) * (VIRIDIS_STOPS.length - 1);
-  const i = Math.min(VIRIDIS_STOPS.length - 2, Math.floor(x));
-  const f = x - i;
-  const a = hexToSrgb(VIRIDIS_STOPS[i]!);
-  const b = hexToSrgb(VIRIDIS_STOPS[i + 1]!);
-  return [a[0] + (b[0] - a[0]) * f, a[1] + (b[1] - a[1]) * f, a[2] + (b[2] - a[2]) * f];
-}
+import { VIRIDIS, sampleColorMap } from '../../color/colorMaps';
 
 export const LOBE_CAMERA_DISTANCE = 3.4;
 export const LOBE_FOV_DEG = 32;
@@ -77,7 +60,7 @@ export class Lobe3dScene {
     const colours = new Float32Array(mesh.levels.length * 3);
     const c = new THREE.Color();
     for (let i = 0; i < mesh.levels.length; i++) {
-      const [r, g, b] = viridis(mesh.levels[i]!);
+      const [r, g, b] = sampleColorMap(VIRIDIS, mesh.levels[i]!);
       c.setRGB(r, g, b, THREE.SRGBColorSpace); // converted to the linear working space
       colours[3 * i] = c.r;
       colours[3 * i + 1] = c.g;

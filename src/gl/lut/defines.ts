@@ -1,5 +1,5 @@
 /**
- * The defines of shaders/ibl/dfgLut.frag, built in one place for every generator of the DFG LUT:
+ * The defines of shaders/lut/dfgLut.frag, built in one place for every generator of the DFG LUT:
  * the page's shared LUT (src/gl/lut/dfgLut.ts), the benchmark's (src/gl/ibl/lut.ts) and the GPU
  * tests' raw-WebGL probe (tests/gpu/probePrograms.ts). No three.js here: the probe runs without it.
  */

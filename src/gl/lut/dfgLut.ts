@@ -5,14 +5,14 @@
  *
  *   import { getDfgLut } from './dfgLut';
  *   const lut = getDfgLut(renderer, 'schlick-ggx');   // THREE.Texture, size x size, (scale, bias, t) in .rgb
- *   // GLSL: #include "furnace/dfgLut.glsl", then sampleDfgLut(uLut, NdotV, roughness)
+ *   // GLSL: #include "brdf/integrate/lutCoords.glsl", then dfgLookup(uLut, lutSize, NdotV, roughness)
  *
  * Layout: texel (i, j) holds (scale, bias, t) at n.v = i / (N - 1), roughness = j / (N - 1)
  * (floored at TABLE_MIN_NDOTV and MIN_ROUGHNESS), the node layout of the TS splitSumTable, written
- * by shaders/ibl/dfgLut.frag: scale and bias by GGX visible-normal sampling as a product rule
+ * by shaders/lut/dfgLut.frag: scale and bias by GGX visible-normal sampling as a product rule
  * clipped at the horizon (splitSumClipped), t the fitted dominant-direction mix of the split sum
  * (dominantDirectionMix, src/brdf/integrate/dominantDirection.ts). Sample it at
- * u (N - 1) / N + 0.5 / N (shaders/furnace/dfgLut.glsl, dfgLutUv) so that n.v = 0 and 1,
+ * u (N - 1) / N + 0.5 / N (dfgLutUv in shaders/brdf/integrate/lutCoords.glsl) so that n.v = 0 and 1,
  * roughness 0 and 1 land on texel centres: the edges are the table's exact nodes, not
  * extrapolations (three.js's 16 x 16 table, addressed at texel centres, reads 0.345 at
  * roughness 1 facing the viewer where the exact value is 0.307).
@@ -26,20 +26,23 @@
 import * as THREE from 'three';
 import type { GeometryModel } from '../../brdf/index';
 import { GEOMETRY_MODELS } from '../../brdf/index';
+import { drawFullscreen } from '../core/fullscreenPass';
+import { createProgram, programCache } from '../core/programs';
 import { buildShader } from '../core/shaderLoader';
+import { filterableFloatType, floatTarget } from '../core/targets';
+import { defineUniforms } from '../core/uniforms';
 import { dfgLutDefines, type DfgLutStrategy } from './defines';
 
 /**
- * Default side: 128 (UE4's and Filament's size). Linear interpolation between its nodes errs by
- * at most 1.8e-4 in E over n.v >= 0.078 (the rim pixel of a 49-pixel furnace sphere), against
- * 4e-3 for a 32-wide table (measured against splitSum quadrature at r = 0.05 .. 1); the furnace
- * test holds the fast path within 3e-3 of directionalAlbedo at every pixel.
+ * Default side: 128 (UE4's and Filament's size), fine enough that linear interpolation between
+ * its nodes keeps the furnace's fast path within 3e-3 of directionalAlbedo at every pixel
+ * (tests/e2e/furnace-widget.spec.ts).
  */
 export const DFG_LUT_DEFAULT_SIZE = 128;
 /**
- * Integrand evaluations per texel and how they are placed: the clipped VNDF product rule at 256
- * errs by < 1e-3 against the quadrature, where Hammersley VNDF needs 1024 for 1.4e-3
- * (tests/gpu/lut.spec.ts, npm run bench).
+ * Integrand evaluations per texel and how they are placed: the clipped VNDF product rule, which
+ * meets tests/gpu/lut.spec.ts's bar against the quadrature at 256 evaluations where Hammersley
+ * VNDF does not (the spec and npm run bench print both errors).
  */
 export const DFG_LUT_SAMPLES = 256;
 export const DFG_LUT_STRATEGY: DfgLutStrategy = 'vndf-clipped';
@@ -53,15 +56,12 @@ interface LutEntry {
   nodes: Float32Array | null;
 }
 
-interface RendererLuts {
-  entries: Map<string, LutEntry>;
-  scene: THREE.Scene;
-  camera: THREE.Camera;
-  mesh: THREE.Mesh;
-}
+/** The LUTs generated for one renderer, by `${geometry}/${size}`. */
+type RendererLuts = Map<string, LutEntry>;
 
 const perRenderer = new WeakMap<THREE.WebGLRenderer, RendererLuts>();
-const materials = new Map<string, THREE.RawShaderMaterial>();
+/** shaders/lut/dfgLut.frag reads no uniform: everything it needs is a define. */
+const NO_UNIFORMS = defineUniforms({});
 let totalGenerations = 0;
 
 /** The shared LUT of a geometry model (generated on the first call for this renderer). */
@@ -70,11 +70,12 @@ export function getDfgLut(renderer: THREE.WebGLRenderer, geometry: GeometryModel
   if (!Number.isInteger(size) || size < 2 || size > 1024) throw new RangeError(`getDfgLut: size must be an integer in [2, 1024], got ${size}`);
   const luts = rendererLuts(renderer);
   const key = `${geometry}/${size}`;
-  let entry = luts.entries.get(key);
+  let entry = luts.get(key);
   if (!entry) {
-    entry = { target: createTarget(renderer, size, geometry), geometry, size, generations: 0, nodes: null };
-    luts.entries.set(key, entry);
-    generate(renderer, luts, entry);
+    const target = floatTarget(size, size, { name: `dfg-lut/${geometry}/${size}`, filter: 'linear', type: filterableFloatType(renderer) });
+    entry = { target, geometry, size, generations: 0, nodes: null };
+    luts.set(key, entry);
+    generate(renderer, entry);
   }
   return entry.target.texture;
 }
@@ -91,7 +92,7 @@ export function dfgLutGenerations(): number {
  */
 export function readDfgLut(renderer: THREE.WebGLRenderer, geometry: GeometryModel, size = DFG_LUT_DEFAULT_SIZE): Float32Array {
   getDfgLut(renderer, geometry, size);
-  const entry = rendererLuts(renderer).entries.get(`${geometry}/${size}`)!;
+  const entry = rendererLuts(renderer).get(`${geometry}/${size}`)!;
   entry.nodes ??= readNodes(renderer, entry);
   return entry.nodes;
 }
@@ -104,7 +105,9 @@ function readNodes(renderer: THREE.WebGLRenderer, entry: LutEntry): Float32Array
   } else {
     const half = new Uint16Array(size * size * 4);
     renderer.readRenderTargetPixels(entry.target, 0, 0, size, size, half);
-    half.forEach((h, k) => (rgba[k] = THREE.DataUtils.fromHalfFloat(h)));
+    half.forEach((h, k) => {
+      rgba[k] = THREE.DataUtils.fromHalfFloat(h);
+    });
   }
   const out = new Float32Array(size * size * 2);
   for (let k = 0; k < size * size; k++) {
@@ -117,74 +120,33 @@ function readNodes(renderer: THREE.WebGLRenderer, entry: LutEntry): Float32Array
 function rendererLuts(renderer: THREE.WebGLRenderer): RendererLuts {
   let luts = perRenderer.get(renderer);
   if (!luts) {
-    const geometry = new THREE.BufferGeometry();
-    // shaders/fullscreen.vert builds its triangle from gl_VertexID; three.js counts vertices from `position`.
-    geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(9), 3));
-    const mesh = new THREE.Mesh(geometry);
-    mesh.frustumCulled = false;
-    const scene = new THREE.Scene();
-    scene.add(mesh);
-    const created: RendererLuts = { entries: new Map(), scene, camera: new THREE.Camera(), mesh };
+    const created: RendererLuts = new Map();
     luts = created;
     perRenderer.set(renderer, created);
     // three.js re-initialises its state in its own listener, registered before this one.
     renderer.domElement.addEventListener('webglcontextrestored', () => {
-      for (const entry of created.entries.values()) generate(renderer, created, entry);
+      for (const entry of created.values()) generate(renderer, entry);
     });
   }
   return luts;
 }
 
-function createTarget(renderer: THREE.WebGLRenderer, size: number, geometry: GeometryModel): THREE.WebGLRenderTarget {
-  const floatLinear = renderer.extensions.has('OES_texture_float_linear');
-  const target = new THREE.WebGLRenderTarget(size, size, {
-    type: floatLinear ? THREE.FloatType : THREE.HalfFloatType,
-    format: THREE.RGBAFormat,
-    minFilter: THREE.LinearFilter,
-    magFilter: THREE.LinearFilter,
-    wrapS: THREE.ClampToEdgeWrapping,
-    wrapT: THREE.ClampToEdgeWrapping,
-    generateMipmaps: false,
-    depthBuffer: false,
-    stencilBuffer: false,
-  });
-  target.texture.name = `dfg-lut/${geometry}/${size}`;
-  target.texture.colorSpace = THREE.NoColorSpace;
-  return target;
-}
-
 function lutMaterial(geometry: GeometryModel, size: number): THREE.RawShaderMaterial {
-  const key = `${geometry}/${size}`;
-  let material = materials.get(key);
-  if (!material) {
-    const vertex = buildShader('fullscreen.vert', { stage: 'vertex' });
-    const fragment = buildShader('ibl/dfgLut.frag', {
-      stage: 'fragment',
-      defines: dfgLutDefines({ geometry, size, samples: DFG_LUT_SAMPLES, strategy: DFG_LUT_STRATEGY }),
-    });
-    material = new THREE.RawShaderMaterial({
-      name: `dfg-lut ${key}`,
-      glslVersion: THREE.GLSL3,
-      vertexShader: vertex.body,
-      fragmentShader: fragment.body,
-      blending: THREE.NoBlending,
-      depthTest: false,
-      depthWrite: false,
-    });
-    materials.set(key, material);
-  }
-  return material;
+  return programCache.get(`dfg-lut ${geometry}/${size}`, (name) =>
+    createProgram(name, {
+      vertex: buildShader('fullscreen.vert', { stage: 'vertex' }),
+      fragment: buildShader('lut/dfgLut.frag', {
+        stage: 'fragment',
+        defines: dfgLutDefines({ geometry, size, samples: DFG_LUT_SAMPLES, strategy: DFG_LUT_STRATEGY }),
+      }),
+      uniforms: NO_UNIFORMS,
+      pass: true,
+    }),
+  ).material;
 }
 
-function generate(renderer: THREE.WebGLRenderer, luts: RendererLuts, entry: LutEntry): void {
-  luts.mesh.material = lutMaterial(entry.geometry, entry.size);
-  const previous = renderer.getRenderTarget();
-  const autoClear = renderer.autoClear;
-  renderer.autoClear = false; // every texel is written
-  renderer.setRenderTarget(entry.target);
-  renderer.render(luts.scene, luts.camera);
-  renderer.setRenderTarget(previous);
-  renderer.autoClear = autoClear;
+function generate(renderer: THREE.WebGLRenderer, entry: LutEntry): void {
+  drawFullscreen(renderer, lutMaterial(entry.geometry, entry.size), { target: entry.target }); // every texel is written
   entry.nodes = null;
   entry.generations++;
   totalGenerations++;

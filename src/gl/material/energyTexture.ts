@@ -12,6 +12,7 @@
 import * as THREE from 'three';
 import type { GeometryModel } from '../../brdf/index';
 import { ENERGY_LUT_SIZE, energyTable } from '../../brdf/index';
+import { floatDataTexture } from '../core/targets';
 
 /** The texel data: ENERGY_LUT_SIZE^2 (E, 1 - E) pairs, row j (roughness) after row j - 1. */
 export function energyTextureData(geometry: GeometryModel): Float32Array {
@@ -33,17 +34,7 @@ const threeTextures = new Map<GeometryModel, THREE.DataTexture>();
 export function getEnergyTexture(geometry: GeometryModel): THREE.DataTexture {
   let texture = threeTextures.get(geometry);
   if (!texture) {
-    texture = new THREE.DataTexture(energyTextureData(geometry), ENERGY_LUT_SIZE, ENERGY_LUT_SIZE, THREE.RGFormat, THREE.FloatType);
-    texture.minFilter = THREE.NearestFilter;
-    texture.magFilter = THREE.NearestFilter;
-    texture.wrapS = THREE.ClampToEdgeWrapping;
-    texture.wrapT = THREE.ClampToEdgeWrapping;
-    texture.generateMipmaps = false;
-    texture.flipY = false;
-    texture.unpackAlignment = 4;
-    texture.colorSpace = THREE.NoColorSpace;
-    texture.name = `energy-table/${geometry}`;
-    texture.needsUpdate = true;
+    texture = floatDataTexture(energyTextureData(geometry), ENERGY_LUT_SIZE, ENERGY_LUT_SIZE, THREE.RGFormat, { name: `energy-table/${geometry}` });
     threeTextures.set(geometry, texture);
   }
   return texture;

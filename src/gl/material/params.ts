@@ -6,35 +6,20 @@
 import type { Material, ResolvedModel } from '../../brdf/index';
 import { hexToLinear } from '../../color/srgb';
 import type { MaterialParams } from '../../state/material';
-import type { MaterialUniformValues } from './programs';
-import type { MaterialVariant } from './variants';
+import type { MaterialUniforms } from './programs';
+import { pickVariant, type DebugView, type MaterialVariant } from './variants';
 import { sceneLights } from './view';
 
-export type DebugView = MaterialVariant['debugView'];
+export type { DebugView };
 
-/** The define set of a widget; `override` is a transient debug view (equation hover). */
+/** The define set of a widget (the variant table's parameters); `override` is a transient debug view (equation hover). */
 export function variantFromParams(p: MaterialParams, override: DebugView | null = null): MaterialVariant {
-  return {
-    geometry: p.geometry,
-    fresnel: p.fresnel,
-    diffuse: p.diffuse,
-    multiScatter: p.multiScatter,
-    terms: { D: p.termD, G: p.termG, F: p.termF, diffuse: p.termDiffuse, specular: p.termSpecular },
-    debugView: override ?? p.view,
-    shading: p.shading,
-    precision: p.precision,
-    mistakes: {
-      linearRoughness: p.mistakeLinearRoughness,
-      noFresnel: p.mistakeNoFresnel,
-      zeroF0: p.mistakeZeroF0,
-      bakedLighting: p.mistakeBakedLighting,
-      normalMap: p.normalMap,
-    },
-    surface: p.surface,
-  };
+  const variant = pickVariant(p);
+  if (override) variant.view = override;
+  return variant;
 }
 
-export function uniformsFromParams(p: MaterialParams): MaterialUniformValues {
+export function uniformsFromParams(p: MaterialParams): MaterialUniforms {
   return {
     albedo: hexToLinear(p.albedo),
     metallic: p.metallic,

@@ -6,8 +6,9 @@
  */
 import * as THREE from 'three';
 import type { Vec3 } from '../../brdf/index';
+import { checkUniformsAfterRender } from '../core/uniforms';
 import { getMaterialProgram, setMaterialUniforms } from './programs';
-import type { LightUniform, MaterialUniformValues } from './programs';
+import type { DirectionalLight, MaterialUniforms } from './programs';
 import type { MaterialVariant } from './variants';
 
 /** Camera distance from the origin; with FOV_DEG the unit sphere fills about 85% of the view. */
@@ -36,9 +37,9 @@ export interface SceneLights {
  * The key light follows the parameters; the fill (from the other side, low) and the rim (behind,
  * high) are fixed relative to it, dimmer, so a second or third light reads as such.
  */
-export function sceneLights(p: SceneLights): LightUniform[] {
+export function sceneLights(p: SceneLights): DirectionalLight[] {
   const white: Vec3 = [1, 1, 1];
-  const all: LightUniform[] = [
+  const all: DirectionalLight[] = [
     { direction: directionFromAngles(p.azimuth, p.elevation), color: white, intensity: p.intensity },
     { direction: directionFromAngles(p.azimuth - 110, 10), color: white, intensity: p.intensity * 0.35 },
     { direction: directionFromAngles(p.azimuth + 180, 45), color: white, intensity: p.intensity * 0.6 },
@@ -72,12 +73,13 @@ export class MaterialView {
   readonly camera = new THREE.PerspectiveCamera(FOV_DEG, 1, 0.1, 20);
   private readonly mesh: THREE.Mesh;
   private variant: MaterialVariant | null = null;
-  private uniforms: MaterialUniformValues | null = null;
+  private uniforms: MaterialUniforms | null = null;
 
   constructor() {
     this.scene.background = new THREE.Color(BACKGROUND);
     this.mesh = new THREE.Mesh(sharedGeometry('sphere'));
     this.mesh.frustumCulled = false;
+    checkUniformsAfterRender(this.mesh);
     this.scene.add(this.mesh);
   }
 
@@ -87,7 +89,7 @@ export class MaterialView {
     this.mesh.geometry = sharedGeometry(variant.surface);
   }
 
-  setUniforms(u: MaterialUniformValues): void {
+  setUniforms(u: MaterialUniforms): void {
     this.uniforms = u;
   }
 

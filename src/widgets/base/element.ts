@@ -71,9 +71,12 @@ export abstract class PbrElement<S extends Schema> extends ReactiveElement {
 
   /** Every attribute the widget reads: the schema's, its common ones, its extra ones. */
   static override get observedAttributes(): string[] {
-    this.finalize();
-    const common = this.commonAttributes as readonly string[];
-    return [...attributeToName(this.schema).keys(), ...common, ...this.extraAttributes];
+    // `this` is the widget's own class here (each has its own schema), not PbrElement.
+    // biome-ignore lint/complexity/noThisInStatic: the subclass's statics, not PbrElement's
+    const widget = this as unknown as typeof PbrElement;
+    widget.finalize();
+    const common = widget.commonAttributes as readonly string[];
+    return [...attributeToName(widget.schema).keys(), ...common, ...widget.extraAttributes];
   }
 
   /** Canvas only, no panel (a widget that has `compact` in its commonAttributes). */

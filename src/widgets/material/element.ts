@@ -28,7 +28,7 @@ import { RendererHandle } from '../base/renderer';
 import { widgetStyles } from '../base/styles';
 import { dragModeControl, installKeyboard, installPointer, wrapDegrees, type DragMode, type InteractionTarget } from './interaction';
 import { PickEvaluator, pickSentence, pickTable, type PickDetail, type PickHit } from './pick';
-import { describe, type MaterialReadout } from './readout';
+import { textAlternative, type MaterialReadout } from './readout';
 import { MATERIAL_TEMPLATE } from './template';
 import STYLES from './styles.css?inline';
 
@@ -173,7 +173,7 @@ export class PbrMaterial extends PbrElement<MaterialSchema> implements RenderCli
     this.scene3d.setUniforms(uniformsFromParams(p));
     this.scene3d.setCamera(p.cameraAzimuth, p.cameraElevation);
     const label = this.getAttribute('label');
-    const description = describe(p, this.effectiveView(), this.linkedTerm);
+    const description = textAlternative(p, this.effectiveView(), this.linkedTerm);
     this.canvas.setAttribute('aria-label', label ? `${label}. ${description}` : description);
     if (redraw) this.renderer.invalidate();
   }

@@ -33,7 +33,7 @@ function lightWords(p: MaterialParams): string {
 }
 
 /** The canvas's text alternative: follows every parameter that changes the picture. */
-export function describe(p: MaterialParams, view: DebugView, linked: LinkableTerm | null): string {
+export function textAlternative(p: MaterialParams, view: DebugView, linked: LinkableTerm | null): string {
   const S = MATERIAL_SCHEMA;
   const off = (['termD', 'termG', 'termF', 'termDiffuse', 'termSpecular'] as const)
     .filter((k) => !p[k]).map((k) => S[k].label);
@@ -46,5 +46,5 @@ export function describe(p: MaterialParams, view: DebugView, linked: LinkableTer
   if (view !== 'none') parts.push(`showing ${view} alone${linked ? ' (from the equation)' : ''}`);
   if (off.length) parts.push(`switched off: ${off.join(', ')}`);
   if (p.exposure !== 0) parts.push(`exposure ${formatValue(S.exposure, p.exposure)}`);
-  return parts.join('; ') + '.';
+  return `${parts.join('; ')}.`;
 }

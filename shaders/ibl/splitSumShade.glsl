@@ -1,7 +1,7 @@
 // The split-sum image-based lighting of one surface point (Karis 2013, "Real Shading in Unreal
 // Engine 4", eq. 8): the lighting integral of the specular lobe splits into the prefiltered
 // environment P (prefilter.glsl) times the environment BRDF F0 A + F90 B (the DFG LUT,
-// dfgLut.frag), with A = scale and B = bias:
+// shaders/lut/dfgLut.frag, read by dfgLookup), with A = scale and B = bias:
 //   integral L f_spec cos dl  ~  P(R, r) (F0 A(n.v, r) + F90 B(n.v, r)),   F90 = 1.
 // Multiple scattering (Kulla and Conty 2017, sec. "Multiple scattering"): the Kulla-Conty lobe
 // f_ms = F_ms (1 - E(v)) (1 - E(l)) / (pi (1 - E_avg)) integrates over a uniform environment to
@@ -13,6 +13,7 @@
 //   c(mu) = integral Fc cos / pi dl (src/gl/ibl/diffuseFresnel.ts),
 // exact in a uniform environment, like every other term here.
 #include "brdf/evaluateBrdf.glsl"
+#include "brdf/integrate/lutCoords.glsl"
 #include "ibl/common.glsl"
 
 // #region dominantDirection
@@ -26,17 +27,6 @@ vec3 specularDominantDirection(vec3 n, vec3 R, float t) {
   return normalize(mix(R, n, t));
 }
 // #endregion dominantDirection
-
-// #region dfgLookup
-// The DFG LUT holds node values at n.v = i / (N - 1), roughness = j / (N - 1); a bilinear
-// texture read at uv (N - 1) / N + 0.5 / N interpolates between those nodes, so n.v = 1 and
-// roughness = 1 read the edge nodes exactly (not texel centres half a texel inside).
-// Returns (scale A, bias B, dominant-direction mix t).
-vec3 dfgLookup(highp sampler2D lut, float lutSize, float NdotV, float roughness) {
-  vec2 uv = clamp(vec2(NdotV, roughness), 0.0, 1.0);
-  return texture(lut, uv * (lutSize - 1.0) / lutSize + 0.5 / lutSize).rgb;
-}
-// #endregion dfgLookup
 
 // c(n.v) by linear interpolation between the nodes mu_i = i / (N - 1) (twin of
 // lookupDiffuseFresnel in src/gl/ibl/diffuseFresnel.ts).

@@ -3,7 +3,9 @@
 // longitude image, the SH irradiance, their difference, the equirect itself and the DFG LUT.
 // Radiance goes through exposure, tone mapping and sRGB encoding (color/toneMapping.glsl);
 // irradiance is shown as E / pi (the radiance of a white Lambertian surface under it).
-// DISPLAY_* mode ids and the heat-map ramp come from src/gl/ibl/programs.ts.
+// DISPLAY_* mode ids and DISPLAY_RAMP_STOPS are generated defines (src/gl/core/glslConstants.ts)
+// from src/gl/ibl/constants.ts; the ramp's colours are the uniform uRamp.
+#include "brdf/integrate/lutCoords.glsl"
 #include "ibl/common.glsl"
 #include "ibl/sh9.glsl"
 #include "ibl/scene.glsl"
@@ -88,7 +90,7 @@ void main() {
     ivec2 size = textureSize(uEquirect, 0);
     color = display(texelFetch(uEquirect, clamp(ivec2(floor(uv * vec2(size))), ivec2(0), size - 1), 0).rgb);
   } else if (uMode == DISPLAY_LUT) {
-    vec2 ab = texture(uLut, uv * (uLutSize - 1.0) / uLutSize + 0.5 / uLutSize).rg;
+    vec2 ab = dfgLookup(uLut, uLutSize, uv.x, uv.y).rg;
     color = encodeSRGB(vec3(ab, 0.0));
   }
   outColor = vec4(color, 1.0);

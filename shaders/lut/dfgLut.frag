@@ -1,12 +1,12 @@
 // The split-sum DFG LUT (Karis 2013, "Real Shading in Unreal Engine 4"): texel (i, j) holds
-// (scale, bias) and the fitted dominant-direction mix t (dominantDirection.glsl) at
-// n.v = i / (N - 1), roughness = j / (N - 1), the node layout of the TS tables (splitSumTable,
-// energyTable), so sampling it at u (N - 1) / N + 0.5 / N reaches both edges.
+// (scale, bias) and the fitted dominant-direction mix t (dominantDirection.glsl) at the nodes of
+// brdf/integrate/lutCoords.glsl (tableNdotV, tableRoughness), which dfgLookup reads back.
 // Defines (dfgLutDefines, src/gl/lut/defines.ts): DFG_LUT_SIZE (N), SPLIT_SUM_SAMPLES,
 // SPLIT_SUM_STRATEGY (STRATEGY_NDF | STRATEGY_VNDF | STRATEGY_VNDF_CLIPPED, the last with
 // SPLIT_SUM_ORDER and its Gauss-Legendre rule), DFG_LUT_DOMINANT_DIRECTION with the dominant
 // direction's rule (else the third channel is 0), BRDF_GEOMETRY (a LUT must match the shader's G).
 #include "brdf/integrate/splitSum.glsl"
+#include "brdf/integrate/lutCoords.glsl"
 #include "brdf/D_GGX.glsl"
 #include "brdf/integrate/dominantDirection.glsl"
 

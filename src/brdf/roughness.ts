@@ -1,0 +1,13 @@
+import { MIN_ROUGHNESS } from './constants';
+
+/**
+ * The GGX width alpha of a perceptual roughness: alpha = r^2, with r floored at MIN_ROUGHNESS
+ * (at r = 0 the GGX NDF is a delta, 0/0 at its peak; constants.ts says why 0.01). The one place
+ * roughness becomes alpha; twin of alphaFromRoughness in shaders/brdf/roughness.glsl.
+ * Burley 2012, "Physically-Based Shading at Disney", sec. 5.4 (alpha = roughness^2, which makes
+ * the slider perceptually linear); Karis 2013, "Real Shading in Unreal Engine 4", "Specular D".
+ */
+export function alphaFromRoughness(roughness: number): number {
+  const r = Math.max(roughness, MIN_ROUGHNESS);
+  return r * r;
+}

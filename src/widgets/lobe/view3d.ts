@@ -1,0 +1,130 @@
+/**
+ * The 3D view of <pbr-lobe>: the lobe over the hemisphere (src/plots/lobe3d.ts) as a three.js
+ * surface (src/gl/lobe3d/scene.ts) drawn by the page's one renderer. It rebuilds its mesh only
+ * when the lobe's parameters or scale change (not for a comparison model or a picked light,
+ * which it does not show), and asks the renderer for a draw only then or when the camera moves:
+ * zero draws while idle. It registers with the page renderer only while it is shown (a 2D-only
+ * lobe makes no WebGL context), so it keeps its own registration rather than the base's
+ * RendererHandle, which follows the element's connection.
+ */
+import type { WebGLRenderer } from 'three';
+import { getPageRenderer, type ClientHandle, type RenderClient } from '../../gl/core/renderer';
+import { Lobe3dScene } from '../../gl/lobe3d/scene';
+import { buildLobeMesh, signedIncidenceAngle, type LobeMesh } from '../../plots/lobe3d';
+import { RAD_TO_DEG, type LobePlot } from '../../plots/lobe-plot';
+import { installOrbitKeys, installOrbitPointer, type OrbitTarget } from './interaction';
+import { view3dLabel, type LobeView, type LobeViewState } from './readout';
+
+/** Camera elevation range: from just above the surface to straight down the normal. */
+const ORBIT_ELEVATION_RANGE: [number, number] = [-10, 89];
+
+export interface Lobe3dState {
+  /** direction of the mesh vertex of largest total value (lobe frame, n = +z) and its value */
+  peak: { direction: [number, number, number]; value: number; polarDeg: number; azimuthDeg: number };
+  /** signed angle of the peak vertex in the plane of incidence (deg), NaN if it is out of that plane */
+  peakIncidenceDeg: number;
+  rows: number;
+  cols: number;
+  camera: { azimuth: number; elevation: number };
+  label: string;
+  /** times the scene's mesh was rebuilt */
+  rebuilds: number;
+}
+
+/** Wrap an angle in degrees into [-180, 180). */
+function wrapAzimuth(deg: number): number {
+  return (((deg + 180) % 360) + 360) % 360 - 180;
+}
+
+export class Lobe3dView implements LobeView, RenderClient, OrbitTarget {
+  readonly canvas: HTMLCanvasElement;
+  /** Key in the page renderer's stats: the element's renderId and "-3d" (set when shown). */
+  renderId = '';
+  private readonly scene = new Lobe3dScene();
+  private handle: ClientHandle | null = null;
+  private mesh: LobeMesh | null = null;
+  private key = '';
+  private last: { plot: LobePlot; state: LobeViewState } | null = null;
+  private azimuth = -30;
+  private elevation = 25;
+  private rebuilds = 0;
+
+  /** `host` holds the canvas; `ownerId` gives the element's renderId. */
+  constructor(private readonly host: HTMLElement, private readonly ownerId: () => string) {
+    this.canvas = host.querySelector('canvas')!;
+    installOrbitPointer(this.canvas, this);
+    installOrbitKeys(this.canvas, this);
+  }
+
+  /** Show (and register with the page renderer) or hide (and unregister). */
+  setEnabled(on: boolean): void {
+    this.host.hidden = !on;
+    if (on && !this.handle) {
+      this.renderId = `${this.ownerId()}-3d`;
+      this.handle = getPageRenderer().register(this);
+      if (this.last) this.render(this.last.plot, this.last.state);
+      this.handle.invalidate();
+    } else if (!on && this.handle) {
+      this.handle.dispose();
+      this.handle = null;
+    }
+  }
+
+  render(plot: LobePlot, state: LobeViewState): void {
+    this.last = { plot, state };
+    if (!this.handle) return; // off: build when shown
+    const p = plot.main.params;
+    const key = JSON.stringify([p.material, p.lobe, p.thetaV, p.quantity, p.channel, state.scale]);
+    if (key === this.key) return;
+    this.key = key;
+    this.mesh = buildLobeMesh(p, state.scale);
+    this.scene.setMesh(this.mesh);
+    this.rebuilds++;
+    this.describe();
+    this.handle.invalidate();
+  }
+
+  /** RenderClient: draw with the shared renderer (called by src/gl/core/renderer.ts). */
+  draw(renderer: WebGLRenderer, width: number, height: number): void {
+    this.scene.draw(renderer, width, height);
+  }
+
+  state(): Lobe3dState | null {
+    const m = this.mesh;
+    if (!m) return null;
+    const d = m.peak.direction;
+    return {
+      peak: {
+        direction: [d[0], d[1], d[2]],
+        value: m.peak.value,
+        polarDeg: Math.acos(Math.min(1, d[2])) * RAD_TO_DEG,
+        azimuthDeg: Math.atan2(d[1], d[0]) * RAD_TO_DEG,
+      },
+      peakIncidenceDeg: signedIncidenceAngle(d) * RAD_TO_DEG,
+      rows: m.rows,
+      cols: m.cols,
+      camera: { azimuth: this.azimuth, elevation: this.elevation },
+      label: this.canvas.getAttribute('aria-label') ?? '',
+      rebuilds: this.rebuilds,
+    };
+  }
+
+  /** OrbitTarget: turn the camera (azimuth wraps, elevation stays in its range). */
+  orbit(dAzimuth: number, dElevation: number): void {
+    const [lo, hi] = ORBIT_ELEVATION_RANGE;
+    const az = wrapAzimuth(this.azimuth + dAzimuth);
+    const el = Math.min(hi, Math.max(lo, this.elevation + dElevation));
+    if (az === this.azimuth && el === this.elevation) return;
+    this.azimuth = az;
+    this.elevation = el;
+    this.scene.setCamera(az, el);
+    this.describe();
+    this.handle?.invalidate();
+  }
+
+  private describe(): void {
+    if (!this.mesh || !this.last) return;
+    const camera = { azimuth: this.azimuth, elevation: this.elevation };
+    this.canvas.setAttribute('aria-label', view3dLabel(this.last.plot, this.last.state, this.mesh, camera));
+  }
+}
