@@ -56,7 +56,7 @@ export const SPLIT_SUM_HORIZON_STEPS = 12;
  * (the optimum lies between the mirror and the centroid, so a bracket a quarter beyond the
  * centroid leaves a margin), then golden-section steps around the best of them (bracket shrunk
  * to 2 / SCAN x 0.618^STEPS = 2e-3 of the search range). How close the fit comes to the L2
- * optimum is tested in tests/unit/brdf-exact.test.ts and, for the GLSL twin, tests/gpu/lut.spec.ts.
+ * optimum is tested in tests/unit/brdf/exact.test.ts and, for the GLSL twin, tests/gpu/lut.spec.ts.
  */
 export const DOMINANT_DIRECTION_ORDER = 6;
 export const DOMINANT_DIRECTION_BRACKET = 1.25;
@@ -77,6 +77,6 @@ export const ENERGY_LUT_SIZE = 48;
 /**
  * Warp of the energy table's n.v axis: u = mu (1 + w) / (mu + w), w = ENERGY_U_WARP alpha
  * (src/brdf/integrate/energy.ts): w sets where the table spends its nodes, on the scale
- * mu ~ alpha of E's grazing fall-off (the table's accuracy is tested in tests/unit/brdf-exact.test.ts).
+ * mu ~ alpha of E's grazing fall-off (the table's accuracy is tested in tests/unit/brdf/exact.test.ts).
  */
 export const ENERGY_U_WARP = 0.5;

@@ -125,11 +125,3 @@ export function angleTicks(radius: number, labelOffset = 14): AngleTick[] {
     return { deg, x, y, label: deg % 30 === 0 ? { text: `${Math.abs(deg)}°`, x: lx, y: ly } : null };
   });
 }
-
-/** Parse an SVG path made of M/L commands with absolute coordinates (what lineRadial writes). */
-export function parsePathPoints(d: string): [number, number][] {
-  const out: [number, number][] = [];
-  const re = /[ML]\s*(-?[\d.]+(?:e-?\d+)?)[ ,](-?[\d.]+(?:e-?\d+)?)/gi;
-  for (let m = re.exec(d); m; m = re.exec(d)) out.push([Number(m[1]), Number(m[2])]);
-  return out;
-}

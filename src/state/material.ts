@@ -51,7 +51,7 @@ const precisionRow = <const P extends EnumParam<'highp' | 'mediump'>>(param: P) 
  * from parameters all derive from it (src/gl/material/variants.ts). A new switch is one row
  * here and one `#if` branch in GLSL. Each key is its parameter's name, and the model rows list
  * src/brdf's GEOMETRY_MODELS, FRESNEL_MODELS and DIFFUSE_MODELS in their order
- * (tests/unit/shader-variants.test.ts checks both).
+ * (tests/unit/gl/material/variants.test.ts checks both).
  */
 export const VARIANT_TABLE = {
   surface: enumRow('SURFACE', 'SURFACE',

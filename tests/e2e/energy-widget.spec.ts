@@ -9,6 +9,7 @@ import { expect, test, type Page } from '@playwright/test';
 import { averageAlbedo, directionalAlbedo, type GeometryModel } from '../../src/brdf/index.ts';
 import type { PbrEnergy } from '../../src/widgets/energy/element.ts';
 import { captureConsole, seriousAxeViolations } from './helpers';
+import { pathPoints } from './helpers/svg';
 
 const PAGE = '/tests/e2e/pages/plots.html?only=energy';
 /** d3-path writes coordinates with 3 decimals: each is off by <= 5e-4 px. */
@@ -40,13 +41,6 @@ async function panel(page: Page, kind: 'albedo' | 'average') {
     const lost = fig.querySelector('path.lost');
     return { texts, paths, lost: lost ? { curve: lost.getAttribute('data-curve')!, d: lost.getAttribute('d')! } : null };
   }, kind);
-}
-
-function pathPoints(d: string): [number, number][] {
-  const out: [number, number][] = [];
-  const re = /[MLZ]?(-?[\d.]+),(-?[\d.]+)/g;
-  for (let m = re.exec(d); m; m = re.exec(d)) out.push([Number(m[1]), Number(m[2])]);
-  return out;
 }
 
 /** Inverse axis maps from the tick labels a person reads (y ticks end-anchored, x ticks centred). */

@@ -6,7 +6,7 @@
 import { expect, test } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { captureConsole, contextCounts, countContexts, seriousAxeViolations } from './helpers';
-import { readout, waitConverged } from './ibl-helpers';
+import { readout, waitConverged } from './helpers/ibl';
 
 const URL = '/lessons/09-image-based-lighting.html';
 

@@ -9,7 +9,7 @@
  */
 import { expect, test, type Page } from '@playwright/test';
 import { captureConsole } from './helpers';
-import { images, maskedValues, openIbl, readout, waitConverged } from './ibl-helpers';
+import { images, maskedValues, openIbl, readout, waitConverged } from './helpers/ibl';
 
 test.describe.configure({ mode: 'serial' });
 

@@ -5,7 +5,7 @@
  */
 import { expect, test, type Page } from '@playwright/test';
 import { captureConsole, contextCounts, countContexts, seriousAxeViolations, stats, waitIdle } from './helpers';
-import { openIbl, readout, waitConverged } from './ibl-helpers';
+import { openIbl, readout, waitConverged } from './helpers/ibl';
 
 test.describe.configure({ mode: 'serial' });
 

@@ -10,7 +10,8 @@ import { evaluateBrdf, resolveModel, type Material, type Model, type Vec3 } from
 import { hexToLinear } from '../../src/color/srgb.ts';
 import { parseCsv } from '../../src/plots/csv.ts';
 import type { PbrLobe } from '../../src/widgets/lobe/element.ts';
-import { captureConsole, seriousAxeViolations } from './helpers';
+import { captureConsole, readoutOf, seriousAxeViolations } from './helpers';
+import { pathPoints } from './helpers/svg';
 
 const PAGE = '/tests/e2e/pages/plots.html?only=lobe';
 const DEG = Math.PI / 180;
@@ -38,7 +39,7 @@ interface Readout {
 }
 
 async function readout(page: Page, sel = '#lobe'): Promise<Readout> {
-  return page.evaluate((s) => JSON.parse(JSON.stringify(document.querySelector<PbrLobe>(s)!.readout)), sel);
+  return readoutOf<Readout>(page, sel);
 }
 
 /** Everything a person sees of the plot, as numbers: tick labels with their radii, curve vertices. */
@@ -67,13 +68,6 @@ async function drawn(page: Page, sel = '#lobe') {
       desc: root.querySelector('svg.plot > desc')!.textContent!,
     };
   }, sel);
-}
-
-function pathPoints(d: string): [number, number][] {
-  const out: [number, number][] = [];
-  const re = /[ML](-?[\d.]+),(-?[\d.]+)/g;
-  for (let m = re.exec(d); m; m = re.exec(d)) out.push([Number(m[1]), Number(m[2])]);
-  return out;
 }
 
 /** The radial scale as the tick labels state it: linear through the labelled radii, or log. */

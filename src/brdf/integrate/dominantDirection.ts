@@ -24,7 +24,7 @@ import { goldenSectionMax } from './goldenSection';
  * of the true lobe, F = 1) and maximised over t by a scan of [0, searchBracket], then
  * golden-section search around its best point (maximiseScanThenGolden). t grows from ~0 for a
  * smooth surface to 1 at roughness 1, and with the view angle at a given roughness
- * (tests/unit/brdf-exact.test.ts). Twin of dominantDirectionMix in
+ * (tests/unit/brdf/exact.test.ts). Twin of dominantDirectionMix in
  * shaders/brdf/integrate/dominantDirection.glsl.
  */
 export function dominantDirectionMix(NdotV: number, roughness: number, model?: Model): number {

@@ -32,7 +32,7 @@ const tables = new Map<string, EnergyTable>();
 
 /**
  * The energy table for a geometry model, cached. The default size is read from
- * src/brdf/data/energyTables.json (tests/unit/energy-data.test.ts holds it equal to
+ * src/brdf/data/energyTables.json (tests/unit/brdf/energyData.test.ts holds it equal to
  * buildEnergyTable; `npm run gen:tables` rewrites it), since building it takes seconds.
  */
 export function energyTable(geometry: GeometryModel, size = ENERGY_LUT_SIZE): EnergyTable {

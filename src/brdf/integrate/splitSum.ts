@@ -154,13 +154,13 @@ export function clippedOrder(samples: number): number {
  * even at grazing n.v; what a point set handles badly is the kink where l = reflect(v, h) falls
  * below the horizon and the weight drops to 0. Along each ray u2 = const of the disk, n.l > 0
  * holds on one interval u1 in [0, u1max) (one crossing, visible at u1 = 0: checked across n.v and
- * roughness in tests/unit/brdf-exact.test.ts), so u1max is found by bisection
+ * roughness in tests/unit/brdf/exact.test.ts), so u1max is found by bisection
  * (SPLIT_SUM_HORIZON_STEPS) and the ray is integrated over [0, u1max) only, by Gauss-Legendre,
  * whose error falls fast on a smooth integrand. u2 takes equally spaced midpoints: the integrand
  * is periodic in u2, where the midpoint rule converges fast, faster than any power for a smooth
  * one (Trefethen and Weideman 2014, "The exponentially convergent trapezoidal rule", SIAM Review
  * 56(3)). samples = order^2 evaluations (clippedOrder). Its error against the quadrature, and
- * against Hammersley VNDF at the same cost, is measured by tests/unit/brdf-exact.test.ts (float64)
+ * against Hammersley VNDF at the same cost, is measured by tests/unit/brdf/exact.test.ts (float64)
  * and tests/gpu/lut.spec.ts (the GLSL twin).
  */
 export function splitSumClipped(NdotV: number, roughness: number, samples: number, model?: Model): SplitSum {

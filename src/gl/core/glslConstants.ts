@@ -3,7 +3,7 @@
  * (src/gl/core/shaderLoader.ts) into the header of every shader it builds, in the groups below.
  * Each value is defined once, in TS, in the module a group names; this file only says which
  * GLSL name and type it gets. No GLSL file repeats one of these numbers as a literal
- * (tests/unit/shader-constants.test.ts scans shaders/ for them), nor defines one of these names.
+ * (tests/unit/gl/core/constants.test.ts scans shaders/ for them), nor defines one of these names.
  *
  * - src/brdf/constants.ts: every numeric export, under its own name, a float unless named in
  *   INT_CONSTANTS (a new constant appears in GLSL with no edit here; a non-numeric one fails loudly);

@@ -4,7 +4,7 @@
  * over the TS reference BRDF; its building blocks are the TS twins of the shaders' own
  * (src/brdf/integrate/random.ts, basis.ts, samplers.ts, hammersley.ts). Used to choose sample
  * counts, to test the estimator against the quadrature reference in Node
- * (tests/unit/furnace-estimator.test.ts) and to compare GPU pixels with
+ * (tests/unit/gl/furnace/estimator.test.ts) and to compare GPU pixels with
  * (tests/e2e/furnace-widget.spec.ts). Pure: no DOM.
  *
  * L_out(v) = integral f_r(v, l) L_env (n.l) dl, split by lobe:

@@ -84,7 +84,7 @@ function withEnergyTable<P extends { readonly uniforms: Uniforms<typeof ENERGY> 
   return program;
 }
 
-/** The ground truth's program of a scene's model (exported for tests/unit/shader-uniforms.test.ts, as the others). */
+/** The ground truth's program of a scene's model (exported for tests/unit/gl/core/uniforms.test.ts, as the others). */
 export function truthProgram(s: Pick<FurnaceScene, 'geometry' | 'multiScatter'>): Program<(typeof TRUTH)['specs']> {
   return programCache.get(`pbr-furnace truth/${s.geometry}/${s.multiScatter ? 'ms' : 'ss'}`, (name) => {
     const { vertex, fragment } = buildFurnaceShaders('truth', s.geometry, s.multiScatter);

@@ -1,15 +1,15 @@
 import * as THREE from 'three';
 import { describe, expect, it } from 'vitest';
-import { GEOMETRY_MODELS } from '../../src/brdf/index';
-import { createProgram, ProgramCache } from '../../src/gl/core/programs';
-import { buildShader, type ShaderFileSet } from '../../src/gl/core/shaderLoader';
+import { GEOMETRY_MODELS } from '../../../../src/brdf/index';
+import { createProgram, ProgramCache } from '../../../../src/gl/core/programs';
+import { buildShader, type ShaderFileSet } from '../../../../src/gl/core/shaderLoader';
 import {
   bool, declarationOf, defineUniforms, float, floatArray, int, sourceUniforms, texture, uniformDrift, vec2, vec3, vec3Array,
-} from '../../src/gl/core/uniforms';
-import { displayProgram, fastProgram, truthProgram } from '../../src/gl/furnace/view';
-import { IBL_ENTRIES, iblProgram, type IblProgram } from '../../src/gl/ibl/programs';
-import { getMaterialProgram } from '../../src/gl/material/programs';
-import { makeVariant } from '../../src/gl/material/variants';
+} from '../../../../src/gl/core/uniforms';
+import { displayProgram, fastProgram, truthProgram } from '../../../../src/gl/furnace/view';
+import { IBL_ENTRIES, iblProgram, type IblProgram } from '../../../../src/gl/ibl/programs';
+import { getMaterialProgram } from '../../../../src/gl/material/programs';
+import { makeVariant } from '../../../../src/gl/material/variants';
 
 const BLOCK = defineUniforms({
   uRoughness: float(0.5),

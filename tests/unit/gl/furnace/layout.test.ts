@@ -7,10 +7,10 @@ import { describe, expect, it } from 'vitest';
 import {
   FURNACE_SPHERE_MARGIN, canvasLayout, cellRect, cellSize, centrePixel, chooseArrangement, MIN_SIDE_BY_SIDE_CELL_PX,
   sphereRadius, spherePixels, sphereStats, sphereValues, targetSize, texelOffset,
-} from '../../src/gl/furnace/layout';
-import { FURNACE_SCHEMA } from '../../src/state/furnace';
-import { check } from '../../src/state/schema';
-import { HEAT_STOPS, heatColour, heatPosition, heatTicks } from '../../src/gl/furnace/heatmap';
+} from '../../../../src/gl/furnace/layout';
+import { FURNACE_SCHEMA } from '../../../../src/state/furnace';
+import { check } from '../../../../src/state/schema';
+import { HEAT_STOPS, heatColour, heatPosition, heatTicks } from '../../../../src/gl/furnace/heatmap';
 
 describe('sphere pixels', () => {
   it('cells are odd, so the centre pixel sits on the sphere centre with n.v = 1', () => {

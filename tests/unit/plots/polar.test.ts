@@ -1,5 +1,6 @@
 import { describe, expect, test } from 'vitest';
-import { angleTicks, parsePathPoints, polarPoint, radialAxis, radialPath } from '../../src/plots/polar';
+import { angleTicks, polarPoint, radialAxis, radialPath } from '../../../src/plots/polar';
+import { pathPoints as parsePathPoints } from '../../e2e/helpers/svg';
 
 describe('radial axis', () => {
   test('linear: the outer tick is at or beyond the maximum, ticks increase outward', () => {

@@ -1,12 +1,12 @@
 import * as THREE from 'three';
 import { describe, expect, it } from 'vitest';
-import { ENERGY_LUT_SIZE, energyTable } from '../../src/brdf/index';
-import { energyTextureData, getEnergyTexture } from '../../src/gl/material/energyTexture';
-import type { MaterialUniforms } from '../../src/gl/material/programs';
-import { MAX_LIGHTS } from '../../src/gl/material/constants';
-import { DEFAULT_MATERIAL_UNIFORMS, buildMaterialShaders, cachedMaterialCount, getMaterialProgram, setMaterialUniforms } from '../../src/gl/material/programs';
-import { GLSL_VERSION_LINE } from '../../src/gl/core/shaderLoader';
-import { makeVariant } from '../../src/gl/material/variants';
+import { ENERGY_LUT_SIZE, energyTable } from '../../../../src/brdf/index';
+import { energyTextureData, getEnergyTexture } from '../../../../src/gl/material/energyTexture';
+import type { MaterialUniforms } from '../../../../src/gl/material/programs';
+import { MAX_LIGHTS } from '../../../../src/gl/material/constants';
+import { DEFAULT_MATERIAL_UNIFORMS, buildMaterialShaders, cachedMaterialCount, getMaterialProgram, setMaterialUniforms } from '../../../../src/gl/material/programs';
+import { GLSL_VERSION_LINE } from '../../../../src/gl/core/shaderLoader';
+import { makeVariant } from '../../../../src/gl/material/variants';
 
 describe('getMaterialProgram', () => {
   it('shares one material between equal variants and builds one per distinct variant', () => {

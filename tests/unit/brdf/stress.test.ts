@@ -3,10 +3,10 @@
  * the shader formulations, and which D_GGX form survives half precision.
  */
 import { describe, expect, test } from 'vitest';
-import type { Vec3, Material } from '../../src/brdf/index';
-import { allModels, evaluateBrdf, D_GGX, alphaFromRoughness } from '../../src/brdf/index';
-import { evaluateBrdfEmulated, roundFp16, Arith, D_GGX_textbook, D_GGX_lagrange, type Precision } from '../../src/brdf/precision';
-import { N, dir } from './helpers';
+import type { Vec3, Material } from '../../../src/brdf/index';
+import { allModels, evaluateBrdf, D_GGX, alphaFromRoughness } from '../../../src/brdf/index';
+import { evaluateBrdfEmulated, roundFp16, Arith, D_GGX_textbook, D_GGX_lagrange, type Precision } from '../../../src/brdf/precision';
+import { N, dir } from './oracle';
 
 const ROUGHNESS = [0, 1e-4, 0.01, 0.045, 0.089, 0.5, 1];
 const COSINES = [-0.3, 0, 1e-7, 1e-4, 0.5, 1];

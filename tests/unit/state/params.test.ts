@@ -1,9 +1,9 @@
 import { describe, expect, test } from 'vitest';
-import { formatCompare, parseCompare, LOBE_SCHEMA } from '../../src/state/lobe';
-import { ENERGY_SCHEMA } from '../../src/state/energy';
-import { ParamStore } from '../../src/state/schema';
-import { hexToLinear } from '../../src/color/srgb';
-import { toHexColor } from '../../src/color/luminance';
+import { formatCompare, parseCompare, LOBE_SCHEMA } from '../../../src/state/lobe';
+import { ENERGY_SCHEMA } from '../../../src/state/energy';
+import { ParamStore } from '../../../src/state/schema';
+import { hexToLinear } from '../../../src/color/srgb';
+import { toHexColor } from '../../../src/color/luminance';
 
 describe('lobe and energy parameters (src/state schema)', () => {
   test('out-of-range view angles are clamped below 90 deg, where n.v = 0', () => {

@@ -3,17 +3,17 @@
  * exact Fresnel equations, high-precision split-sum integrals, samplers, tables.
  */
 import { describe, expect, test } from 'vitest';
-import type { Vec3 } from '../../src/brdf/index';
+import type { Vec3 } from '../../../src/brdf/index';
 import {
   GEOMETRY_MODELS, evaluateBrdf, F_Dielectric, F_Schlick, splitSum, splitSumMonteCarlo, alphaFromRoughness,
   Lambda_GGX, energyTable, lookupEnergy, lookupEnergyLost, directionalAlbedo, specularF0,
   sampleUniformHemisphere, pdfUniformHemisphere, sampleCosineHemisphere, pdfCosineHemisphere, sampleGGX_NDF, pdfGGX_NDF,
   sampleGGX_VNDF, pdfGGX_VNDF, hammersley, splitSumTable, tableNdotV, tableRoughness, MIN_ROUGHNESS,
   shininessFromRoughness, BlinnPhong, energyMu, splitSumClipped, dominantDirectionMix, dfgLookup,
-} from '../../src/brdf/index';
-import { visibleRayEnd } from '../../src/brdf/integrate/splitSum';
-import { SPLIT_SUM_HORIZON_STEPS } from '../../src/brdf/constants';
-import { N, WHITE_METAL, dir, integrateCC, pathTracerGGX, randomUpper, relErr, seeded, albedoByHalfVectors } from './helpers';
+} from '../../../src/brdf/index';
+import { visibleRayEnd } from '../../../src/brdf/integrate/splitSum';
+import { SPLIT_SUM_HORIZON_STEPS } from '../../../src/brdf/constants';
+import { N, WHITE_METAL, dir, integrateCC, pathTracerGGX, randomUpper, relErr, seeded, albedoByHalfVectors } from './oracle';
 
 const rand = seeded(2024);
 
@@ -109,7 +109,7 @@ describe('Fresnel', () => {
 
 describe('split-sum against high-precision integration', () => {
   test.each(GEOMETRY_MODELS)('%s: within 1e-4 of a brute-force integral of the BRDF', (geometry) => {
-    // The brute-force integrator (albedoByHalfVectors, tests/unit/helpers.ts: half vectors, the
+    // The brute-force integrator (albedoByHalfVectors, tests/unit/brdf/oracle.ts: half vectors, the
     // horizon in closed form, 128 phi x clustered Clenshaw-Curtis) agrees with src's
     // directionalReflectance at 4x its resolution to ~1e-8 on these points, so 1e-4 tests
     // splitSum, not the integrator.

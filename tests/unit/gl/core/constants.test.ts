@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
-import * as constants from '../../src/brdf/constants';
-import { energyMu, energyU } from '../../src/brdf/index';
-import { GLSL_CONSTANT_DEFINES, GLSL_CONSTANT_GROUPS, glslFloat, glslInt, glslUint, INT_CONSTANTS } from '../../src/gl/core/glslConstants';
-import { SHADER_FILES } from '../../src/gl/core/shaderLoader';
+import * as constants from '../../../../src/brdf/constants';
+import { energyMu, energyU } from '../../../../src/brdf/index';
+import { GLSL_CONSTANT_DEFINES, GLSL_CONSTANT_GROUPS, glslFloat, glslInt, glslUint, INT_CONSTANTS } from '../../../../src/gl/core/glslConstants';
+import { SHADER_FILES } from '../../../../src/gl/core/shaderLoader';
 
 const parse = (literal: string) => Number(literal.replace(/\.0$/, ''));
 

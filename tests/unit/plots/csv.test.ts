@@ -1,7 +1,7 @@
 import { describe, expect, test } from 'vitest';
-import { parseCsv, toCsv } from '../../src/plots/csv';
-import { buildLobePlot, lobeCsv, LOBE_CSV_COLUMNS } from '../../src/plots/lobe-plot';
-import { lobeModel } from '../../src/plots/lobe';
+import { parseCsv, toCsv } from '../../../src/plots/csv';
+import { buildLobePlot, lobeCsv, LOBE_CSV_COLUMNS } from '../../../src/plots/lobe-plot';
+import { lobeModel } from '../../../src/plots/lobe';
 
 const plot = buildLobePlot({
   material: { albedo: [0.95, 0.64, 0.54], metallic: 1, roughness: 0.27 },

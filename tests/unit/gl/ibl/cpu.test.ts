@@ -4,17 +4,17 @@
  * Fresnel table, the analytic environments, and the roughness <-> mip mapping.
  */
 import { describe, expect, it } from 'vitest';
-import { mulberry32, type Vec3 } from '../../src/brdf/index';
-import { PREFILTER_LEVELS, levelRoughness, prefilterSamplesAt, roughnessToLod, PREFILTER_MAX_SAMPLES } from '../../src/gl/ibl/constants';
-import { diffuseFresnel, diffuseFresnelTable, lookupDiffuseFresnel } from '../../src/gl/ibl/diffuseFresnel';
+import { mulberry32, type Vec3 } from '../../../../src/brdf/index';
+import { PREFILTER_LEVELS, levelRoughness, prefilterSamplesAt, roughnessToLod, PREFILTER_MAX_SAMPLES } from '../../../../src/gl/ibl/constants';
+import { diffuseFresnel, diffuseFresnelTable, lookupDiffuseFresnel } from '../../../../src/gl/ibl/diffuseFresnel';
 import {
   BRIGHT_TEXEL, SUN, brightTexelDirection, furnaceImage, loadEnvironment, singleTexelImage, sunSkyImage,
-} from '../../src/gl/ibl/environments';
+} from '../../../../src/gl/ibl/environments';
 import {
   buildSamplingTables, equirectDirection, equirectUv, luminance, radianceAt, radiantSum, texelSolidAngle, type EquirectImage,
-} from '../../src/gl/ibl/equirect';
-import { irradianceCoefficients, projectSH9, shIrradiance } from '../../src/gl/ibl/sh9';
-import { directionFromAngles } from '../../src/gl/material/view';
+} from '../../../../src/gl/ibl/equirect';
+import { irradianceCoefficients, projectSH9, shIrradiance } from '../../../../src/gl/ibl/sh9';
+import { directionFromAngles } from '../../../../src/gl/material/view';
 
 const W = 512;
 const H = 256;

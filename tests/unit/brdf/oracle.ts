@@ -5,7 +5,7 @@
  * instead of Gauss-Legendre, the horizon in closed form instead of by bisection), so a test that
  * compares src/brdf with them is not the code testing itself.
  */
-import type { Vec3 } from '../../src/brdf/index';
+import type { Vec3 } from '../../../src/brdf/index';
 
 export const WHITE_METAL = { albedo: [1, 1, 1] as Vec3, metallic: 1 };
 export const N: Vec3 = [0, 0, 1];

@@ -4,12 +4,12 @@
  * convergence (checked by doubling its resolution while writing these tests).
  */
 import { describe, expect, test } from 'vitest';
-import type { Vec3, GeometryModel } from '../../src/brdf/index';
+import type { Vec3, GeometryModel } from '../../../src/brdf/index';
 import {
   D_GGX, G_BY_MODEL, GEOMETRY_MODELS, allModels, directionalAlbedo, evaluateBrdf, evaluateTerms,
   G_SchlickGGX, G_SmithSeparable, splitSum, alphaFromRoughness, MIN_ROUGHNESS,
-} from '../../src/brdf/index';
-import { N, WHITE_METAL, albedoByHalfVectors, dir, integrateCC, integrateHalfVectors, randomUpper, relErr, seeded } from './helpers';
+} from '../../../src/brdf/index';
+import { N, WHITE_METAL, albedoByHalfVectors, dir, integrateCC, integrateHalfVectors, randomUpper, relErr, seeded } from './oracle';
 
 const ROUGHNESSES = [0.01, 0.02, 0.05, 0.1, 0.25, 0.5, 0.75, 1];
 
@@ -176,7 +176,7 @@ describe('split-sum limits (Karis 2013)', () => {
   });
 });
 
-import { directionalReflectance, evaluateBlinnPhong, averageAlbedo as averageAlbedoOf } from '../../src/brdf/index';
+import { directionalReflectance, evaluateBlinnPhong, averageAlbedo as averageAlbedoOf } from '../../../src/brdf/index';
 describe('directional reflectance R(v) of a whole material', () => {
   test('white Lambert reflects exactly everything; a white metal reflects its specular albedo', () => {
     const lambert = directionalReflectance(() => [1 / Math.PI, 1 / Math.PI, 1 / Math.PI], N, dir(0.6, 0.4), 0.5);

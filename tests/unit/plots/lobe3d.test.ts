@@ -4,11 +4,11 @@
  * peak vertex lies where the 2D readout puts the peak, within the grid's resolution.
  */
 import { describe, expect, test } from 'vitest';
-import { evaluateBrdf, type Material, type Vec3 } from '../../src/brdf';
-import { lobeModel, type LobeParams } from '../../src/plots/lobe';
-import { buildLobeMesh, gridIndices, signedIncidenceAngle, LOBE3D_ROWS, LOBE3D_COLS } from '../../src/plots/lobe3d';
-import { buildLobePlot, lobeReadout } from '../../src/plots/lobe-plot';
-import { radialAxis } from '../../src/plots/polar';
+import { evaluateBrdf, type Material, type Vec3 } from '../../../src/brdf';
+import { lobeModel, type LobeParams } from '../../../src/plots/lobe';
+import { buildLobeMesh, gridIndices, signedIncidenceAngle, LOBE3D_ROWS, LOBE3D_COLS } from '../../../src/plots/lobe3d';
+import { buildLobePlot, lobeReadout } from '../../../src/plots/lobe-plot';
+import { radialAxis } from '../../../src/plots/polar';
 
 const DEG = Math.PI / 180;
 const gold: Material = { albedo: [1, 0.78, 0.34], metallic: 1, roughness: 0.4 };

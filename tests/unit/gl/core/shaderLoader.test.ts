@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import type { ShaderFileSet } from '../../src/gl/core/shaderLoader';
+import type { ShaderFileSet } from '../../../../src/gl/core/shaderLoader';
 import {
   buildShader,
   GLSL_VERSION_LINE,
@@ -10,9 +10,9 @@ import {
   sourceName,
   sourceNumbers,
   translateShaderLog,
-} from '../../src/gl/core/shaderLoader';
-import { GLSL_CONSTANT_DEFINES } from '../../src/gl/core/glslConstants';
-import { makeVariant, variantDefines } from '../../src/gl/material/variants';
+} from '../../../../src/gl/core/shaderLoader';
+import { GLSL_CONSTANT_DEFINES } from '../../../../src/gl/core/glslConstants';
+import { makeVariant, variantDefines } from '../../../../src/gl/material/variants';
 
 /**
  * Walk a built shader as a GLSL ES 3.00 compiler numbers it (sec. 3.4: after `#line L S` the next

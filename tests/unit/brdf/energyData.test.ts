@@ -5,10 +5,10 @@
 import { expect, test } from 'vitest';
 import { writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { GEOMETRY_MODELS, ENERGY_LUT_SIZE, ENERGY_U_WARP, MIN_ROUGHNESS, energyTable } from '../../src/brdf/index';
-import { buildEnergyTable } from '../../src/brdf/integrate/energy';
+import { GEOMETRY_MODELS, ENERGY_LUT_SIZE, ENERGY_U_WARP, MIN_ROUGHNESS, energyTable } from '../../../src/brdf/index';
+import { buildEnergyTable } from '../../../src/brdf/integrate/energy';
 
-const file = fileURLToPath(new URL('../../src/brdf/data/energyTables.json', import.meta.url));
+const file = fileURLToPath(new URL('../../../src/brdf/data/energyTables.json', import.meta.url));
 
 test.each(GEOMETRY_MODELS)('%s: shipped table = quadrature build (to the 15 digits stored)', (geometry) => {
   const built = buildEnergyTable(geometry);

@@ -1,6 +1,7 @@
 /** Shared steps of the <pbr-ibl> specs: open the fixture with parameters, wait, read the images. */
 import type { Page } from '@playwright/test';
-import type { ComparisonImages, IblReadout } from '../../src/widgets/ibl/element';
+import { readoutOf } from './index';
+import type { ComparisonImages, IblReadout } from '../../../src/widgets/ibl/element';
 
 /** The fixture page with one <pbr-ibl id="ibl">, its attributes from `params`. */
 export async function openIbl(page: Page, params: Record<string, string | number>): Promise<void> {
@@ -16,7 +17,7 @@ export async function waitConverged(page: Page, selector = '#ibl', timeout = 170
 }
 
 export async function readout(page: Page, selector = '#ibl'): Promise<IblReadout> {
-  return page.evaluate((sel) => JSON.parse(JSON.stringify((document.querySelector(sel) as HTMLElement & { readout: IblReadout }).readout)) as IblReadout, selector);
+  return readoutOf<IblReadout>(page, selector);
 }
 
 export async function images(page: Page, selector = '#ibl'): Promise<ComparisonImages> {

@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
-import { DEFAULT_MODEL, DIFFUSE_MODELS, FRESNEL_MODELS, GEOMETRY_MODELS, allModels } from '../../src/brdf/index';
-import { SHADER_FILES } from '../../src/gl/core/shaderLoader';
-import { variantFromParams } from '../../src/gl/material/params';
-import type { MaterialVariant } from '../../src/gl/material/variants';
+import { DEFAULT_MODEL, DIFFUSE_MODELS, FRESNEL_MODELS, GEOMETRY_MODELS, allModels } from '../../../../src/brdf/index';
+import { SHADER_FILES } from '../../../../src/gl/core/shaderLoader';
+import { variantFromParams } from '../../../../src/gl/material/params';
+import type { MaterialVariant } from '../../../../src/gl/material/variants';
 import {
   DEFAULT_VARIANT,
   VARIANT_ROWS,
@@ -16,10 +16,10 @@ import {
   variantFromModel,
   variantKey,
   variantModel,
-} from '../../src/gl/material/variants';
-import { defaults } from '../../src/state/schema';
-import { MATERIAL_SCHEMA, VARIANT_TABLE } from '../../src/state/material';
-import { DIMENSIONS, coveredVariants } from '../glsl/variantCoverage';
+} from '../../../../src/gl/material/variants';
+import { defaults } from '../../../../src/state/schema';
+import { MATERIAL_SCHEMA, VARIANT_TABLE } from '../../../../src/state/material';
+import { DIMENSIONS, coveredVariants } from '../../../glsl/variantCoverage';
 
 describe('the variant table (src/state/material.ts VARIANT_TABLE)', () => {
   it('is one flat row per parameter: each key its parameter, each row in the material schema', () => {

@@ -1,5 +1,5 @@
 import { describe, expect, test } from 'vitest';
-import { evaluateBrdf, directionalAlbedo, blinnPhongSpecularColor, type Material, type Vec3 } from '../../src/brdf';
+import { evaluateBrdf, directionalAlbedo, blinnPhongSpecularColor, type Material, type Vec3 } from '../../../src/brdf';
 import {
   findPeak,
   lobeAtAngle,
@@ -11,9 +11,9 @@ import {
   mirrorDirection,
   viewDirection,
   type LobeParams,
-} from '../../src/plots/lobe';
-import { buildLobePlot, lobeReadout } from '../../src/plots/lobe-plot';
-import { luminance } from '../../src/color/luminance';
+} from '../../../src/plots/lobe';
+import { buildLobePlot, lobeReadout } from '../../../src/plots/lobe-plot';
+import { luminance } from '../../../src/color/luminance';
 
 const DEG = Math.PI / 180;
 const gold: Material = { albedo: [1, 0.78, 0.34], metallic: 1, roughness: 0.4 };
@@ -195,7 +195,7 @@ describe('plot assembly', () => {
 
 describe('following a picked point', () => {
   test('the picked v and l are reproduced in the lobe frame', async () => {
-    const { frameOfPick, sliceDirection, viewDirection } = await import('../../src/plots/lobe');
+    const { frameOfPick, sliceDirection, viewDirection } = await import('../../../src/plots/lobe');
     // An arbitrary tilted normal and directions (world space), then the frame's round trip:
     // v is at thetaV in the plane of incidence; l lies in the slice at its signed angle.
     const n: Vec3 = [0.3, 0.8, 0.52];

@@ -1,7 +1,7 @@
 /** Shared helpers for the e2e specs: console capture, renderer stats, canvas pixels, contexts. */
 import { expect, type Page } from '@playwright/test';
 import { createRequire } from 'node:module';
-import type { RendererStats } from '../../src/gl/core/renderer';
+import type { RendererStats } from '../../../src/gl/core/renderer';
 
 export interface ConsoleLog {
   errors: string[];
@@ -124,4 +124,9 @@ export async function seriousAxeViolations(page: Page): Promise<{ id: string; im
       .filter((v) => v.impact === 'serious' || v.impact === 'critical')
       .map((v) => ({ id: v.id, impact: v.impact, help: v.help, nodes: v.nodes.map((n) => n.target.join(' ')) }));
   });
+}
+
+/** A widget's `readout` property, as plain data (what a test compares). */
+export async function readoutOf<T>(page: Page, selector: string): Promise<T> {
+  return page.evaluate((s) => JSON.parse(JSON.stringify((document.querySelector(s) as unknown as { readout: unknown }).readout)), selector);
 }

@@ -6,12 +6,12 @@
  * with and without multiple scattering; a black dielectric gives F0 scale + bias.
  */
 import { describe, expect, it } from 'vitest';
-import type { Model, Vec3 } from '../../src/brdf/index';
-import { DIELECTRIC_F0, directionalAlbedo, mulberry32, splitSum } from '../../src/brdf/index';
-import { orthonormalBasis } from '../../src/brdf/integrate/basis';
-import { estimatePixel, furnacePoint, furnaceScrambleKeys } from '../../src/gl/furnace/estimator';
-import { cellSize, centrePixel, spherePixels, type SpherePixel } from '../../src/gl/furnace/layout';
-import { FURNACE_SCHEMA } from '../../src/state/furnace';
+import type { Model, Vec3 } from '../../../../src/brdf/index';
+import { DIELECTRIC_F0, directionalAlbedo, mulberry32, splitSum } from '../../../../src/brdf/index';
+import { orthonormalBasis } from '../../../../src/brdf/integrate/basis';
+import { estimatePixel, furnacePoint, furnaceScrambleKeys } from '../../../../src/gl/furnace/estimator';
+import { cellSize, centrePixel, spherePixels, type SpherePixel } from '../../../../src/gl/furnace/layout';
+import { FURNACE_SCHEMA } from '../../../../src/state/furnace';
 
 const SAMPLES = FURNACE_SCHEMA.samples.default;
 const CELL = cellSize(FURNACE_SCHEMA.resolution.default);

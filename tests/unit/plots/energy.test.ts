@@ -1,6 +1,6 @@
 import { describe, expect, test } from 'vitest';
-import { directionalAlbedo, averageAlbedo, GEOMETRY_MODELS} from '../../src/brdf';
-import { albedoCurve, averageCurve, averageCurveAsync, energyHeadline, interpolateCurve, energyKeys } from '../../src/plots/energy';
+import { directionalAlbedo, averageAlbedo, GEOMETRY_MODELS} from '../../../src/brdf';
+import { albedoCurve, averageCurve, averageCurveAsync, energyHeadline, interpolateCurve, energyKeys } from '../../../src/plots/energy';
 
 describe('energy curves are the reference', () => {
   test('E(mu) nodes are directionalAlbedo at the same inputs', () => {
