@@ -18,7 +18,7 @@ import { alphaFromRoughness } from './roughness';
  */
 export function BlinnPhong(NdotH: number, NxH2: number, shininess: number): number {
   if (NdotH <= 0) return 0;
-  if (NxH2 > 0.5) return Math.pow(NdotH, shininess);
+  if (NxH2 > 0.5) return NdotH ** shininess;
   return Math.exp(0.5 * shininess * Math.log1p(-NxH2));
 }
 

@@ -42,7 +42,10 @@ function albedoAt(NdotV: number[], roughness: number, model: Model): number[] {
   const cache = new Map<number, number>();
   return NdotV.map((mu) => {
     let e = cache.get(mu);
-    if (e === undefined) cache.set(mu, (e = directionalAlbedo(mu, roughness, model)));
+    if (e === undefined) {
+      e = directionalAlbedo(mu, roughness, model);
+      cache.set(mu, e);
+    }
     return e;
   });
 }
@@ -79,8 +82,8 @@ test.describe('white metal', () => {
       const reference = albedoAt(px.NdotV, s.roughness, model);
       let worstTruth = 0;
       let worstFast = 0;
-      px.truth.forEach((t, k) => (worstTruth = Math.max(worstTruth, Math.abs(t - reference[k]!))));
-      px.fast.forEach((f, k) => (worstFast = Math.max(worstFast, Math.abs(f - reference[k]!))));
+      for (const [k, t] of px.truth.entries()) worstTruth = Math.max(worstTruth, Math.abs(t - reference[k]!));
+      for (const [k, f] of px.fast.entries()) worstFast = Math.max(worstFast, Math.abs(f - reference[k]!));
       console.log(`r=${s.roughness}: ${px.truth.length} pixels, n.v ${Math.min(...px.NdotV).toFixed(3)}..1, worst |truth - E| ${worstTruth.toExponential(2)}, |fast - E| ${worstFast.toExponential(2)}`);
       expect(worstTruth, `r=${s.roughness} truth vs directionalAlbedo`).toBeLessThan(UNCOMPENSATED_BAR);
       // The fast path is a 128^2 LUT of the clipped VNDF rule at 256 evaluations per texel:

@@ -256,7 +256,9 @@ export function defineWidget<S extends Schema>(
       configurable: true,
       enumerable: true,
       get(this: { store: ParamStore<S> }) {
-        return this.store.values[name as keyof S & string];
+        const value: unknown = this.store.values[name as keyof S & string];
+        // A list is handed out as a copy: changing it must go through the setter's validation.
+        return Array.isArray(value) ? [...value] : value;
       },
       set(this: { store: ParamStore<S> }, value: unknown) {
         this.store.set(name as keyof S & string, value, 'property');

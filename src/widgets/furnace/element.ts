@@ -36,7 +36,7 @@ import { installKeyboard, installPointer, type InteractionTarget } from './inter
 import { buildLegend, showLegend } from './legend';
 import { renderNumbers } from './numbers';
 import {
-  describe, furnaceReadout, pointSentence, progressText, sphereSentence, type FurnaceReadout, type SpherePixelValues,
+  furnaceReadout, textAlternative, pointSentence, progressText, sphereSentence, type FurnaceReadout, type SpherePixelValues,
 } from './readout';
 import { FURNACE_TEMPLATE } from './template';
 import STYLES from './styles.css?inline';
@@ -198,7 +198,7 @@ export class PbrFurnace extends PbrElement<FurnaceSchema> implements RenderClien
     this.els.progress.textContent = progressText(r);
     this.els.progressBar.value = r.targetSamples > 0 ? Math.min(1, r.samples / r.targetSamples) : 0;
     renderNumbers(this.els.numbers, r, this.selected);
-    const description = describe(p, r, this.picture.arrangement);
+    const description = textAlternative(p, r, this.picture.arrangement);
     this.canvas.setAttribute('aria-label', this.label ? `${this.label}. ${description}` : description);
   }
 

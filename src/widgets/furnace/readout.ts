@@ -78,11 +78,11 @@ export function furnaceReadout(p: FurnaceScalars, progress: FurnaceProgress): Fu
 }
 
 /** The canvas's text alternative: follows every setting and the numbers. */
-export function describe(p: FurnaceScalars, r: FurnaceReadout, arrangement: Arrangement): string {
+export function textAlternative(p: FurnaceScalars, r: FurnaceReadout, arrangement: Arrangement): string {
   const geometry = FURNACE_SCHEMA.geometry.options.find((o) => o.value === p.geometry)?.label ?? p.geometry;
   const count = p.roughness.length * p.metallic.length;
   const centres = r.spheres.map((s) => `r ${fmtList(s.roughness)}${p.metallic.length > 1 ? ` m ${fmtList(s.metallic)}` : ''} ${energy(s.truth.centre)}/${energy(s.fast.centre)}`);
-  return [
+  const parts = [
     `White furnace: ${count} sphere${count === 1 ? '' : 's'}, albedo ${p.albedo}, metallic ${p.metallic.map(fmtList).join(', ')}, `
       + `roughness ${p.roughness.map(fmtList).join(', ')}, in an environment of radiance 1`,
     `${geometry}, multiple-scattering compensation ${p.multiScatter ? 'on' : 'off'}`,
@@ -90,7 +90,8 @@ export function describe(p: FurnaceScalars, r: FurnaceReadout, arrangement: Arra
       + `${arrangement === 'side-by-side' ? 'right' : 'bottom'}: fast path (split-sum LUT${p.multiScatter ? ' and Kulla-Conty compensation' : ''})`,
     `${formatValue(FURNACE_SCHEMA.view, p.view)} view`,
     `reflected energy at the sphere centres, ground truth/fast path: ${centres.join(', ')}`,
-  ].join('; ') + '.';
+  ];
+  return `${parts.join('; ')}.`;
 }
 
 /** The progress line under the picture. */

@@ -21,6 +21,6 @@ test.each(GEOMETRY_MODELS)('%s: shipped table = quadrature build (to the 15 digi
 if (process.env.UPDATE_TABLES) {
   test('rewrite src/brdf/data/energyTables.json', () => {
     const tables = Object.fromEntries(GEOMETRY_MODELS.map((g) => [g, Array.from(buildEnergyTable(g).E, (x) => Number(x.toPrecision(15)))]));
-    writeFileSync(file, JSON.stringify({ size: ENERGY_LUT_SIZE, uWarp: ENERGY_U_WARP, minRoughness: MIN_ROUGHNESS, tables }) + '\n');
+    writeFileSync(file, `${JSON.stringify({ size: ENERGY_LUT_SIZE, uWarp: ENERGY_U_WARP, minRoughness: MIN_ROUGHNESS, tables })}\n`);
   });
 }

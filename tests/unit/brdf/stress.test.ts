@@ -83,7 +83,13 @@ describe('half precision', () => {
   test('fp32 emulation tracks float64 to the GPU parity bar (RELATIVE_TOLERANCE, tests/gpu/compare.ts) where the BRDF is not tiny', () => {
     // fp32 rounds to 6e-8 relative; near grazing, 1 - v.h and 1 - F amplify the cosines'
     // rounding (measured worst 1.3e-4). The shaders are held to 1e-3, so the formulation must be.
-    const r = (() => { let s = 5; return () => ((s = (s * 16807) % 2147483647) / 2147483647); })();
+    const r = (() => {
+      let s = 5;
+      return () => {
+        s = (s * 16807) % 2147483647; // Park and Miller 1988, the minimal standard generator
+        return s / 2147483647;
+      };
+    })();
     for (let i = 0; i < 2000; i++) {
       const m: Material = { albedo: [r(), r(), r()], metallic: r(), roughness: 0.05 + 0.95 * r() };
       const v = dir(0.02 + 0.98 * r(), 0), l = dir(0.02 + 0.98 * r(), 2 * Math.PI * r());

@@ -58,7 +58,7 @@ describe('sphere pixels', () => {
     expect(stats.min).toBeCloseTo(Math.min(...nv), 6);
     expect(sphereStats(data, t, 0, 0, 1)).toEqual({ centre: 0.5, min: 0.5, max: 0.5 });
     // Luminance of grey y is y (the Rec. 709 weights sum to 1), to float64 rounding; scale applies.
-    sphereValues(data, t, 2, 1, 2).forEach((y, k) => expect(y / 2).toBeCloseTo(Math.fround(nv[k]!), 12));
+    for (const [k, y] of sphereValues(data, t, 2, 1, 2).entries()) expect(y / 2).toBeCloseTo(Math.fround(nv[k]!), 12);
     // Metallic row 0 is the top of the image: the highest rows of a bottom-first buffer.
     expect(texelOffset(t, 0, 0, 0, 0)).toBe(t.cell * t.width * 4);
     expect(texelOffset(t, 0, 1, 0, 0)).toBe(0);
