@@ -72,7 +72,7 @@ test.describe('code imports', () => {
 
   test('a missing file or region fails with the lesson line (front matter counted)', () => {
     expect(() => render('Intro.\n\n<<< shaders/nope.glsl\n')).toThrow('lessons/99-test.md:7: imported file shaders/nope.glsl does not exist');
-    expect(() => render('<<< src/color/srgb.ts#nope\n')).toThrow(/lessons\/99-test\.md:5: src\/state\/color\.ts: no "\/\/ #region nope"/);
+    expect(() => render('<<< src/color/srgb.ts#nope\n')).toThrow(/lessons\/99-test\.md:5: src\/color\/srgb\.ts: no "\/\/ #region nope"/);
     expect(() => render('<<< ../outside.txt\n')).toThrow(/outside the repository/);
   });
 });
