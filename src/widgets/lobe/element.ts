@@ -291,7 +291,6 @@ export class PbrLobe extends PbrElement<LobeSchema> {
 }
 
 export interface PbrLobe extends LobeValues {}
-
 defineWidget('pbr-lobe', PbrLobe);
 
 declare global {
