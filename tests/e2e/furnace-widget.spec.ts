@@ -56,6 +56,12 @@ test.describe('white metal', () => {
     const r = await open(page, 'samples=1024&multi-scatter');
     expect(r.converged).toBe(true);
     expect(r.samples).toBe(1024);
+    // The picture is refreshed at most every PRESENT_INTERVAL_MS while the sum grows (plus the
+    // first and the last), however many batches that took: on this machine about 1 frame in 6.
+    const [elapsed, interval] = await page.evaluate(async (url) => [performance.now(), (await import(url)).PRESENT_INTERVAL_MS as number], '/src/gl/furnace/progressive.ts');
+    const { frames, pictures } = (await stats(page)).perWidget['furnace']!;
+    expect(pictures).toBeGreaterThanOrEqual(2);
+    expect(pictures, `${pictures} pictures in ${frames} frames over ${Math.round(elapsed)} ms`).toBeLessThanOrEqual(2 + Math.ceil(elapsed / interval));
     expect(r.spheres.map((s) => s.roughness)).toEqual(ROUGHNESS);
     for (const s of r.spheres) {
       expect(s.compensated).toBe(true);

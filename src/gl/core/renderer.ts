@@ -49,9 +49,12 @@ export interface RenderClient {
    * Render the client's scene with the shared renderer. The viewport and scissor are already set
    * to a width x height device-pixel rectangle; the client must clear it (scene.background or
    * renderer.clear) and issue its draws. A draw that has more to do (progressive work) may call
-   * its handle's invalidate(): it is drawn again in a later frame.
+   * its handle's invalidate(): it is drawn again in a later frame. Returning false says the draw
+   * put nothing new on the canvas rectangle (progressive work between two pictures): the copy is
+   * skipped and the widget's canvas keeps its picture.
    */
-  draw(renderer: THREE.WebGLRenderer, width: number, height: number): void;
+  // biome-ignore lint/suspicious/noConfusingVoidType: a draw that returns nothing (most) shows its picture
+  draw(renderer: THREE.WebGLRenderer, width: number, height: number): boolean | void;
 }
 
 export interface ClientHandle {
@@ -66,6 +69,8 @@ export interface WidgetStats {
   frames: number;
   /** Draw calls issued for it, in total. */
   drawCalls: number;
+  /** Draws that put a new picture on its canvas (a progressive draw may add work and show nothing new). */
+  pictures: number;
 }
 
 export interface RendererStats {
@@ -86,6 +91,10 @@ export interface RendererStats {
   drawMs: number;
   /** Milliseconds spent in drawImage in total: the copies, plus the wait for the GPU to finish. */
   blitMs: number;
+}
+
+function newWidgetStats(): WidgetStats {
+  return { frames: 0, drawCalls: 0, pictures: 0 };
 }
 
 interface ClientState {
@@ -135,7 +144,7 @@ export class PageRenderer {
     const state: ClientState = { client, ctx: null, dirty: true, visible: undefined, width: 0, height: 0 };
     this.states.set(client, state);
     this.byCanvas.set(client.canvas, state);
-    this.stats.perWidget[client.renderId] ??= { frames: 0, drawCalls: 0 };
+    this.stats.perWidget[client.renderId] ??= newWidgetStats();
     this.intersection.observe(client.canvas);
     this.resize.observe(client.canvas);
     return {
@@ -222,19 +231,20 @@ export class PageRenderer {
     // stays dirty and is drawn again: its invalidate() lands after this line.
     state.dirty = false;
     const start = performance.now();
-    client.draw(renderer, w, h);
+    const shown = client.draw(renderer, w, h) !== false;
     const calls = renderer.info.render.calls;
     state.ctx ??= client.canvas.getContext('2d', { alpha: false });
     const t0 = performance.now();
     this.stats.drawMs += t0 - start;
     // GL's viewport origin is bottom-left; in image rows the rectangle is the bottom h rows.
-    state.ctx?.drawImage(canvas, 0, canvas.height - h, w, h, 0, 0, w, h);
+    if (shown) state.ctx?.drawImage(canvas, 0, canvas.height - h, w, h, 0, 0, w, h);
     this.stats.blitMs += performance.now() - t0;
     this.stats.drawCalls += calls;
-    this.stats.perWidget[client.renderId] ??= { frames: 0, drawCalls: 0 };
+    this.stats.perWidget[client.renderId] ??= newWidgetStats();
     const per = this.stats.perWidget[client.renderId]!;
     per.frames++;
     per.drawCalls += calls;
+    if (shown) per.pictures++;
   }
 
   private onIntersect(entries: IntersectionObserverEntry[]): void {

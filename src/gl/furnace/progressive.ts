@@ -4,9 +4,13 @@
  * sample pairs per frame, each batch sized from the last one's time so a frame stays near
  * BATCH_TARGET_MS, until the sum has the samples asked for. After each batch the float targets
  * are read back (./view.ts): the readout, the pixel values and the pointer's numbers come from
- * those copies. The element calls `draw` from its RenderClient draw and asks for another frame
- * while it returns true; `restart` after a change of the scene, `contextRestored` after a lost
- * context came back.
+ * those copies. The picture (both panels composited onto the canvas) is refreshed at most every
+ * PRESENT_INTERVAL_MS while the sum grows, and always for the first and the last batch, a new
+ * canvas size or `requestPicture`: on a software GPU one composite costs as much as several
+ * batches, and drawing it every frame kept the batch at one sample (the time is in the frame, not
+ * in the batch). The element calls `draw` from its RenderClient draw, asks for another frame
+ * while `more`, and tells the renderer whether the frame has a new picture (`shown`); `restart`
+ * after a change of the scene, `contextRestored` after a lost context came back.
  */
 import * as THREE from 'three';
 import type { Vec3 } from '../../brdf/index';
@@ -23,6 +27,16 @@ export const BATCH_TARGET_MS = 30;
 /** First batch (it also pays for the shader compile, so it is small), and the largest. */
 export const FIRST_BATCH = 4;
 export const MAX_BATCH = 1024;
+/** Between two pictures while the ground truth integrates: four a second still reads as progress. */
+export const PRESENT_INTERVAL_MS = 250;
+
+/** What one frame of the schedule did. */
+export interface ProgressFrame {
+  /** The ground truth wants another frame. */
+  more: boolean;
+  /** The canvas rectangle has a new picture (false: keep the last one). */
+  shown: boolean;
+}
 
 /** The next batch: scaled towards BATCH_TARGET_MS, at most doubling, at least 1. */
 export function nextBatch(count: number, ms: number): number {
@@ -49,6 +63,9 @@ export class FurnaceProgress {
   private truthData: Float32Array | null = null;
   private fastData: Float32Array | null = null;
   private waiters: (() => void)[] = [];
+  /** The next frame composites whatever the interval says (a new scene, view or context). */
+  private pictureWanted = true;
+  private lastPicture = { at: Number.NEGATIVE_INFINITY, width: 0, height: 0 };
   /** Target size of the configuration last drawn (null before the first draw). */
   size: TargetSize | null = null;
   /** Sample pairs per pixel in the ground truth as last read back. */
@@ -77,8 +94,14 @@ export class FurnaceProgress {
     this.samplesRead = 0;
   }
 
+  /** The next frame draws the picture (the view mode changed). */
+  requestPicture(): void {
+    this.pictureWanted = true;
+  }
+
   /** After a lost context came back: the float targets' contents are gone; integrate again. */
   contextRestored(): void {
+    this.pictureWanted = true;
     this.view.restart();
     this.fastDone = false;
     this.samplesRead = 0;
@@ -86,22 +109,24 @@ export class FurnaceProgress {
   }
 
   /**
-   * One frame: (re)configure if needed, the fast path once, one batch of ground truth, both
-   * panels into the canvas rectangle. Returns true while the ground truth wants another frame.
+   * One frame: (re)configure if needed, the fast path once, one batch of ground truth, and both
+   * panels into the canvas rectangle when a picture is due.
    */
-  draw(renderer: THREE.WebGLRenderer, width: number, height: number, layout: CanvasLayout, mode: FurnaceViewMode): boolean {
+  draw(renderer: THREE.WebGLRenderer, width: number, height: number, layout: CanvasLayout, mode: FurnaceViewMode): ProgressFrame {
     const p = this.params();
     if (this.configDirty) this.configure(p);
     if (!this.fastDone) this.drawFast(renderer);
     const remaining = p.samples - this.view.samples;
     if (remaining > 0) this.accumulate(renderer, Math.min(this.batch, remaining));
-    this.view.composite(renderer, width, height, layout, mode, this.background);
-    if (!this.converged) return true;
+    const converged = this.converged;
+    const shown = converged || this.pictureDue(width, height);
+    if (shown) this.composite(renderer, width, height, layout, mode);
+    if (!converged) return { more: true, shown };
     if (remaining > 0) this.onComplete();
     const waiters = this.waiters;
     this.waiters = [];
     for (const w of waiters) w();
-    return false;
+    return { more: false, shown };
   }
 
   /** Ground truth and fast path of the sphere at (column, row): NaN until read back. */
@@ -131,7 +156,19 @@ export class FurnaceProgress {
     return { truth: luminanceAt(this.truthData, offset, 1 / Math.max(1, this.samplesRead)), fast: luminanceAt(this.fastData, offset, 1) };
   }
 
+  private pictureDue(width: number, height: number): boolean {
+    const last = this.lastPicture;
+    return this.pictureWanted || width !== last.width || height !== last.height || performance.now() - last.at >= PRESENT_INTERVAL_MS;
+  }
+
+  private composite(renderer: THREE.WebGLRenderer, width: number, height: number, layout: CanvasLayout, mode: FurnaceViewMode): void {
+    this.view.composite(renderer, width, height, layout, mode, this.background);
+    this.lastPicture = { at: performance.now(), width, height };
+    this.pictureWanted = false;
+  }
+
   private configure(p: FurnaceScalars): void {
+    this.pictureWanted = true;
     this.view.configure(sceneFromParams(p));
     this.size = this.view.size;
     this.configDirty = false;

@@ -225,8 +225,12 @@ export class FurnaceView {
       // GL coordinates: y up from the bottom of the canvas rectangle.
       u.uPanelTopLeft.value.set(panel.cells.x * scale, height - panel.cells.y * scale);
       material.uniformsNeedUpdate = true;
+      // Only the panel's cells are shaded: the rest of the canvas keeps the clear colour.
+      const c = panel.cells;
+      renderer.setScissor(Math.floor(c.x * scale), Math.floor(height - (c.y + c.h) * scale), Math.ceil(c.w * scale) + 1, Math.ceil(c.h * scale) + 1);
       drawFullscreen(renderer, material, { target: null }); // no clear: one (above) for both panels
     });
+    renderer.setScissor(0, 0, width, height);
   }
 
   private disposeTargets(): void {

@@ -107,13 +107,14 @@ export class PbrFurnace extends PbrElement<FurnaceSchema> implements RenderClien
   }
 
   /** RenderClient: one frame of the progressive schedule, then the text that follows it. */
-  draw(renderer: WebGLRenderer, width: number, height: number): void {
-    const more = this.progress.draw(renderer, width, height, this.picture.layout, this.store.values.view);
+  draw(renderer: WebGLRenderer, width: number, height: number): boolean {
+    const { more, shown } = this.progress.draw(renderer, width, height, this.picture.layout, this.store.values.view);
     this.renderText();
     // Another frame for the next batch (the renderer marks a client clean before its draw, so
     // an invalidate() from inside draw() keeps it dirty).
     if (more) this.renderer.invalidate();
     else this.announceCompletion = false;
+    return shown;
   }
 
   override connectedCallback(): void {
@@ -136,6 +137,7 @@ export class PbrFurnace extends PbrElement<FurnaceSchema> implements RenderClien
     if (name === 'roughness' || name === 'metallic') this.gridChanged();
     else if (name === 'view') {
       showLegend(this.els.legend, this.store.values.view);
+      this.progress.requestPicture();
       this.renderer.invalidate();
       this.renderText();
     } else if (name === 'samples') {
