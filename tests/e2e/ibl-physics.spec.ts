@@ -47,7 +47,8 @@ test('furnace: without compensation the same metal loses energy (the furnace che
   const im = await images(page);
   const values = maskedValues(im, im.splitSum);
   const mean = values.reduce((a, b) => a + b, 0) / values.length;
-  // Single-scatter GGX at roughness 1 keeps ~41% on average (REFERENCES.md): far below 1.
+  // Single-scatter GGX at roughness 1 keeps ~41% on average (E_avg, the energy widget's headline,
+  // tests/e2e/energy-widget.spec.ts): far below 1.
   expect(mean).toBeLessThan(0.9);
 });
 

@@ -32,11 +32,10 @@ const MAX_ERROR_AT = 256;
 /**
  * GLSL vs its TS twin at the same points (Hammersley, or the clipped rule's nodes, whose ray ends
  * fp32 bisection may place a step away: the integrand is ~0 there). What differs is fp32 and
- * SwiftShader's sin/cos, good to about 2e-4 absolute (REFERENCES.md). That error is a
- * deterministic function of the angle, so it is correlated across samples and does not average
- * out: the estimate moves by up to ~|d estimate / d phi| x 2e-4, a few 1e-4 (VNDF, whose sample
- * directions use sin/cos; NDF measures 5e-5). A wrong weight, pdf, Fresnel split or point set
- * moves it by the MC error itself or more (>= 1e-3).
+ * SwiftShader's sin/cos. Their error is a deterministic function of the angle, so it is
+ * correlated across samples and does not average out: this test sees a few 1e-4 for VNDF, whose
+ * sample directions use sin/cos, and 5e-5 for NDF. A wrong weight, pdf, Fresnel split or point
+ * set moves it by the MC error itself or more (>= 1e-3).
  */
 const TWIN_MAX_ERROR = 5e-4;
 

@@ -7,6 +7,9 @@ import { alphaFromRoughness, dominantDirectionMix, splitSum, type Vec3 } from '.
 import { COMPARE_SIZE } from '../../gl/ibl/constants';
 import { lutAt } from './lut-view';
 import { hasImages, pickRows, type PixelReadout } from './readout';
+import { valueTable } from '../base/table';
+
+const PIXEL_CAPTION = 'The current pixel (linear radiance); its LUT lookup is marked on the LUT';
 import type { IblContext } from './views';
 
 /** A pixel of the COMPARE_SIZE^2 images, x right, y up from the bottom row. */
@@ -61,7 +64,7 @@ export class PickPanel {
     this.marker.hidden = this.pick === null;
     place(this.lutMarker, r.NdotV, r.roughness);
     this.lutMarker.hidden = false;
-    this.box.replaceChildren(pixelTable(pickRows(r, this.pick !== null, alphaFromRoughness(r.roughness) ** 2)));
+    this.box.replaceChildren(valueTable(PIXEL_CAPTION, pickRows(r, this.pick !== null, alphaFromRoughness(r.roughness) ** 2)));
   }
 }
 
@@ -69,22 +72,4 @@ export class PickPanel {
 function place(marker: HTMLElement, u: number, v: number): void {
   marker.style.left = `${u * 100}%`;
   marker.style.top = `${(1 - v) * 100}%`;
-}
-
-function pixelTable(rows: readonly [string, string][]): HTMLTableElement {
-  const table = document.createElement('table');
-  const caption = document.createElement('caption');
-  caption.textContent = 'The current pixel (linear radiance); its LUT lookup is marked on the LUT';
-  table.append(caption);
-  for (const [k, v] of rows) {
-    const tr = document.createElement('tr');
-    const th = document.createElement('th');
-    th.scope = 'row';
-    th.textContent = k;
-    const td = document.createElement('td');
-    td.textContent = v;
-    tr.append(th, td);
-    table.append(tr);
-  }
-  return table;
 }

@@ -7,6 +7,7 @@ import { alphaFromRoughness, directionalReflectance, evaluateBlinnPhong, evaluat
 import { directionFromAngles } from '../../gl/material/view';
 import { materialFromParams, modelFromParams } from '../../gl/material/params';
 import type { LinkableTerm, MaterialParams } from '../../state/material';
+import { valueTable, type TableRow } from '../base/table';
 
 /** phi steps of the picked point's R(v) integral: ~1e-5 accurate, ~10 ms per pick here. */
 const PICK_REFLECTANCE_PHI_STEPS = 64;
@@ -123,25 +124,12 @@ function pickRows(d: PickDetail): [string, string, LinkableTerm?][] {
 
 /** The picked point as a table; the row of the equation term being pointed at is highlighted. */
 export function pickTable(d: PickDetail, linkedTerm: LinkableTerm | null): HTMLTableElement {
-  const table = document.createElement('table');
-  const caption = document.createElement('caption');
   const model = d.shading === 'blinn-phong' ? 'legacy Blinn-Phong: no D, G or F' : 'TS reference';
-  caption.textContent = d.terms
+  const caption = d.terms
     ? `Picked point (${model}, key light; values per steradian where a BRDF)`
     : 'Picked point: the light is below the horizon, so the BRDF is zero';
-  table.append(caption);
-  for (const [label, value, term] of pickRows(d)) {
-    const tr = document.createElement('tr');
-    if (term && term === linkedTerm) tr.className = 'linked';
-    const th = document.createElement('th');
-    th.scope = 'row';
-    th.textContent = label;
-    const td = document.createElement('td');
-    td.textContent = value;
-    tr.append(th, td);
-    table.append(tr);
-  }
-  return table;
+  const rows = pickRows(d).map(([label, value, term]): TableRow => [label, value, term && term === linkedTerm ? 'linked' : undefined]);
+  return valueTable(caption, rows);
 }
 
 /** What the status line says after a pick. */
