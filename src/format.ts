@@ -19,6 +19,33 @@ export function signed(x: number, decimals = 1): string {
   return Number(s) === 0 ? s : `${x < 0 ? '−' : '+'}${s}`;
 }
 
+/** The most characters of a page's input a message quotes (a longer one is cut, with its length). */
+export const QUOTE_MAX = 60;
+
+/** `text` as a message names it: at most QUOTE_MAX characters, a longer one cut, with its length. */
+export function clip(text: string): string {
+  return text.length <= QUOTE_MAX ? text : `${text.slice(0, QUOTE_MAX - 1)}… (${text.length} characters)`;
+}
+
+/** `text` in double quotes (JSON escapes), cut like `clip` with the length outside the quotes. */
+export function quoted(text: string): string {
+  return text.length <= QUOTE_MAX ? JSON.stringify(text) : `${JSON.stringify(`${text.slice(0, QUOTE_MAX - 1)}…`)} (${text.length} characters)`;
+}
+
+/**
+ * Any value as attribute text, without throwing: a Symbol, a BigInt or an object whose
+ * toString throws is still something a message can name.
+ */
+export function attributeText(value: unknown): string {
+  if (typeof value === 'string') return value;
+  if (typeof value === 'symbol') return value.toString();
+  try {
+    return String(value);
+  } catch {
+    return Object.prototype.toString.call(value);
+  }
+}
+
 const HTML_ESCAPES: Readonly<Record<string, string>> = { '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&#39;' };
 
 /** Text made safe to place inside HTML markup (element content or a quoted attribute). */

@@ -7,6 +7,7 @@
 import { DIFFUSE_MODELS, FRESNEL_MODELS, GEOMETRY_MODELS, type Model } from '../brdf';
 import { MATERIAL_SCHEMA } from './material';
 import type { EnumParam, NumberParam, Schema, Values } from './schema';
+import { quoted } from '../format';
 import type { LobeShading } from '../plots/lobe';
 
 const num = (p: Omit<NumberParam, 'type'>): NumberParam => ({ type: 'number', ...p });
@@ -93,7 +94,7 @@ export function parseCompare(raw: string | null): ParsedCompare {
   }
   const empty = spec.shading === null && Object.keys(spec.model).length === 0;
   const message = bad.length
-    ? `compare: ignored ${bad.map((b) => `"${b}"`).join(', ')} (use key:value pairs with keys ${Object.keys(COMPARE_KEYS).join(', ')}).`
+    ? `compare: ignored ${bad.map(quoted).join(', ')} (use key:value pairs with keys ${Object.keys(COMPARE_KEYS).join(', ')}).`
     : null;
   return { value: empty ? null : spec, message };
 }

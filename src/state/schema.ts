@@ -8,6 +8,8 @@
  * kept (and said so). The caller shows the message on the widget and warns in the console.
  */
 
+import { clip, quoted } from '../format';
+
 interface ParamBase<T> {
   /** Property name (camelCase). */
   readonly name: string;
@@ -94,15 +96,23 @@ export type Checked<T> =
   | { readonly ok: true; readonly value: T; readonly message?: string }
   | { readonly ok: false; readonly message: string };
 
+/** An input as a message quotes it: JSON-like, at most QUOTE_MAX characters (src/format.ts). */
 function show(raw: unknown): string {
-  if (typeof raw === 'string') return JSON.stringify(raw);
+  if (typeof raw === 'string') return quoted(raw);
   if (typeof raw === 'number' || typeof raw === 'boolean' || raw === null || raw === undefined) return String(raw);
+  if (typeof raw === 'bigint') return `${raw}n`;
   try {
-    return JSON.stringify(raw) ?? typeof raw;
+    return clip(JSON.stringify(raw) ?? typeof raw);
   } catch {
     return typeof raw;
   }
 }
+
+/**
+ * Decimal notation only (HTML's floating-point number, with an optional + and leading dot):
+ * Number() alone would also read "0x10", "0o20" and "0b10000" as 16.
+ */
+const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
 
 export function formatValue(spec: ParamSpec, value: unknown): string {
   switch (spec.type) {
@@ -126,10 +136,11 @@ export function formatValue(spec: ParamSpec, value: unknown): string {
 function checkNumber(spec: NumberParam, raw: unknown, previous: number): Checked<number> {
   let x: number;
   if (typeof raw === 'number') x = raw;
-  else if (typeof raw === 'string' && raw.trim() !== '') x = Number(raw.trim());
+  else if (typeof raw === 'string' && DECIMAL.test(raw.trim())) x = Number(raw.trim());
   else x = Number.NaN;
   if (!Number.isFinite(x)) {
-    return { ok: false, message: `${spec.attribute}=${show(raw)} is not a number; kept ${formatValue(spec, previous)}.` };
+    const what = typeof raw === 'string' && Number.isFinite(Number(raw)) && raw.trim() !== '' ? 'a decimal number' : 'a number';
+    return { ok: false, message: `${spec.attribute}=${show(raw)} is not ${what}; kept ${formatValue(spec, previous)}.` };
   }
   let message: string | undefined;
   if (spec.integer && !Number.isInteger(x)) {

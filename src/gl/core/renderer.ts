@@ -109,7 +109,8 @@ interface ClientState {
 
 export class PageRenderer {
   readonly stats: RendererStats = {
-    frames: 0, drawCalls: 0, perWidget: {}, contexts: 0, contextLosses: 0, contextRestores: 0,
+    // Keyed by element ids, which the page chooses: no prototype, so id="__proto__" is a key.
+    frames: 0, drawCalls: 0, perWidget: Object.create(null) as Record<string, WidgetStats>, contexts: 0, contextLosses: 0, contextRestores: 0,
     programs: 0, lastFrameMs: 0, drawMs: 0, blitMs: 0,
   };
   private gl: THREE.WebGLRenderer | null = null;

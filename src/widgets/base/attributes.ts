@@ -4,6 +4,11 @@
  * valid attribute.
  */
 
+import { clip } from '../../format';
+
+/** Longest attribute for which the nearest valid name is looked up. */
+const NEAR_MISS_MAX_LENGTH = 40;
+
 /** Attributes any HTML element may carry: never reported as unknown widget attributes. */
 export const GLOBAL_ATTRIBUTE = /^(id|class|style|title|hidden|lang|dir|slot|part|tabindex|inert|translate|is|aria-.*|data-.*|on.*)$/;
 
@@ -56,6 +61,8 @@ export function nearestAttribute(attr: string, known: readonly string[]): string
 export function unknownAttributeMessage(
   attr: string, tag: string, known: readonly string[], hints: Readonly<Record<string, string>> = {},
 ): string {
-  const hint = Object.hasOwn(hints, attr) ? hints[attr] : nearestAttribute(attr, known);
-  return `${attr} is not an attribute of <${tag}>${hint ? ` (did you mean ${hint}?)` : ''}; ignored.`;
+  // A name far longer than any valid one is nobody's near miss (and the distance is quadratic).
+  const nearest = attr.length <= NEAR_MISS_MAX_LENGTH ? nearestAttribute(attr, known) : null;
+  const hint = Object.hasOwn(hints, attr) ? hints[attr] : nearest;
+  return `${clip(attr)} is not an attribute of <${tag}>${hint ? ` (did you mean ${hint}?)` : ''}; ignored.`;
 }

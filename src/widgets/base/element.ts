@@ -25,6 +25,7 @@ import type { ChangeSource, ParamChange, ParamStore, Schema, Values } from '../.
 import { ParamStore as Store, attributeToName } from '../../state/schema';
 import { unknownAttributeMessage, unknownAttributes } from './attributes';
 import { renderMessageBox } from './messages';
+import { attributeText } from '../../format';
 
 /** Attributes some widgets share, declared once: see `static commonAttributes`. */
 export type CommonAttribute = 'compact' | 'label' | 'controls';
@@ -180,6 +181,15 @@ export abstract class PbrElement<S extends Schema> extends ReactiveElement {
 
   /** One of `extraAttributes` changed. */
   protected extraAttributeChanged(_attr: string, _value: string | null): void {}
+
+  /** A property write can hand `label` or `controls` anything: what is kept is its text. */
+  protected override willUpdate(changed: PropertyValues<this>): void {
+    super.willUpdate(changed);
+    for (const key of ['label', 'controls'] as const) {
+      const value: unknown = this[key];
+      if (value !== undefined && value !== null && typeof value !== 'string') this[key] = attributeText(value);
+    }
+  }
 
   /** The common attributes changed (compact, label, controls): Lit batches them per microtask. */
   protected override updated(changed: PropertyValues<this>): void {

@@ -17,6 +17,7 @@
 import { unsafeCSS } from 'lit';
 import type { Material } from '../../brdf';
 import { hexToLinear } from '../../color/srgb';
+import { attributeText, quoted } from '../../format';
 import type { ChangeSource, ParamChange } from '../../state/schema';
 import { LOBE_SCHEMA, MAX_VIEW_ANGLE_DEG, type LobeSchema, type LobeValues } from '../../state/lobe';
 import { lobeModel } from '../../plots/lobe';
@@ -134,7 +135,7 @@ export class PbrLobe extends PbrElement<LobeSchema> {
   }
 
   set compare(text: string) {
-    this.writeCompare(text, 'property');
+    this.writeCompare(attributeText(text), 'property');
   }
 
   /** Which views are shown: the 2D polar plot, the 3D surface, or both. */
@@ -143,7 +144,7 @@ export class PbrLobe extends PbrElement<LobeSchema> {
   }
 
   set view(mode: LobeViewMode) {
-    this.setAttribute('view', mode);
+    this.setAttribute('view', attributeText(mode));
   }
 
   /** What the 3D view shows (null while it is off): its mesh peak and camera. For tests. */
@@ -274,7 +275,7 @@ export class PbrLobe extends PbrElement<LobeSchema> {
 
   private applyViewMode(raw: string | null): void {
     const mode = VIEW_MODES.find((m) => m.value === raw)?.value ?? '2d';
-    if (raw !== null && mode !== raw) console.warn(`[pbr] <pbr-lobe> view="${raw}" is not 2d, 3d or both; showing 2d.`);
+    this.setMessage('view', raw !== null && mode !== raw ? `view=${quoted(raw)} is not 2d, 3d or both; showing 2d.` : null);
     this.viewMode = mode;
     this.els.viewSelect.value = mode;
     this.els.plot.hidden = mode === '3d';
