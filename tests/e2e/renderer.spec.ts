@@ -103,6 +103,37 @@ test('a resized widget gets a new backing store and is redrawn', async ({ page }
   await expectRendered(page, '#near');
 });
 
+test('a resize never shows a blank frame: the canvas keeps its picture until the redraw replaces it', async ({ page }) => {
+  await page.goto('/tests/e2e/fixtures/far.html');
+  await waitIdle(page);
+  // Sample the canvas in every animation frame while the widget grows 10 px a frame, and at
+  // each ResizeObserver delivery (the renderer's observer was made first, so it has run).
+  const lit = await page.evaluate(() => new Promise<number[]>((resolve) => {
+    const host = document.querySelector('#near') as HTMLElement;
+    const canvas = host.shadowRoot!.querySelector('canvas')!;
+    const ctx = canvas.getContext('2d')!;
+    const litFraction = () => {
+      const { data } = ctx.getImageData(0, 0, canvas.width, canvas.height);
+      let lit = 0;
+      for (let i = 0; i < data.length; i += 4) if (data[i]! + data[i + 1]! + data[i + 2]! > 3 * 0x30) lit++;
+      return lit / (data.length / 4);
+    };
+    const samples: number[] = [];
+    new ResizeObserver(() => samples.push(litFraction())).observe(canvas);
+    let width = 160;
+    const step = () => {
+      samples.push(litFraction());
+      width += 10;
+      host.style.width = `${width}px`;
+      if (width < 260) requestAnimationFrame(step);
+      else setTimeout(() => resolve(samples), 200);
+    };
+    requestAnimationFrame(step);
+  }));
+  // A cleared canvas is 0% lit; the sphere lights about half of it (the 25% bar of expectRendered).
+  expect(Math.min(...lit), lit.map((x) => x.toFixed(2)).join(' ')).toBeGreaterThan(0.1);
+});
+
 test('a lost WebGL context is restored without a reload and every widget redrawn', async ({ page }) => {
   await countContexts(page);
   const log = captureConsole(page);

@@ -93,6 +93,21 @@ export interface RendererStats {
   blitMs: number;
 }
 
+/**
+ * Give the client's canvas the backing size it is drawn at; true if that changed it (which
+ * clears it: the draw that follows must be copied even if it says it has nothing new).
+ */
+function fitCanvas(state: ClientState): boolean {
+  const canvas = state.client.canvas;
+  const w = Math.max(1, state.width);
+  const h = Math.max(1, state.height);
+  if (canvas.width === w && canvas.height === h) return false;
+  canvas.width = w;
+  canvas.height = h;
+  state.ctx = null; // resizing resets the 2D context state; fetch it again
+  return true;
+}
+
 function newWidgetStats(): WidgetStats {
   return { frames: 0, drawCalls: 0, pictures: 0 };
 }
@@ -232,7 +247,8 @@ export class PageRenderer {
     // stays dirty and is drawn again: its invalidate() lands after this line.
     state.dirty = false;
     const start = performance.now();
-    const shown = client.draw(renderer, w, h) !== false;
+    const resized = fitCanvas(state);
+    const shown = client.draw(renderer, w, h) !== false || resized;
     const calls = renderer.info.render.calls;
     state.ctx ??= client.canvas.getContext('2d', { alpha: false });
     const t0 = performance.now();
@@ -263,12 +279,10 @@ export class PageRenderer {
       if (!state) continue;
       const [w, h] = backingSize(entry);
       if (w === state.width && h === state.height) continue;
+      // The backing store follows at the next draw (fitCanvas), in the task that fills it:
+      // resizing a canvas clears it, and a clear left for a later frame shows as a blank frame.
       state.width = w;
       state.height = h;
-      const canvas = state.client.canvas;
-      canvas.width = Math.max(1, w);
-      canvas.height = Math.max(1, h);
-      state.ctx = null; // resizing resets the 2D context state; fetch it again
       state.dirty = true;
     }
     this.schedule();
