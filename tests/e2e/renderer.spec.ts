@@ -36,6 +36,24 @@ test('a slider redraws its widget and nothing else, without compiling', async ({
   await expect(page.locator('#a').locator('output').filter({ hasText: '0.41' })).toBeVisible();
 });
 
+for (const [how, hide] of [
+  ['visibility: hidden on the widget', '#a { visibility: hidden }'],
+  ['opacity 0 on an ancestor', 'main { opacity: 0 }'],
+] as const) {
+  test(`a widget nobody can see is not drawn (${how}), and is drawn once it shows`, async ({ page }) => {
+    await page.goto('/tests/e2e/fixtures/two.html');
+    const before = await waitIdle(page);
+    const style = await page.addStyleTag({ content: hide });
+    await page.evaluate(() => { document.querySelector<PbrMaterial>('#a')!.roughness = 0.7; });
+    const hidden = await waitIdle(page);
+    await page.waitForTimeout(600); // two of the renderer's looks at hidden widgets
+    expect((await stats(page)).perWidget['a']!.frames, 'no draw while hidden').toBe(before.perWidget['a']!.frames);
+    expect(hidden.drawCalls).toBe(before.drawCalls);
+    await style.evaluate((el) => el.remove());
+    await expect.poll(async () => (await stats(page)).perWidget['a']!.frames).toBe(before.perWidget['a']!.frames + 1);
+  });
+}
+
 test('25 compact widgets share one WebGL context and all render', async ({ page }) => {
   await countContexts(page);
   const log = captureConsole(page);

@@ -16,8 +16,8 @@
  *
  * Draw on demand: a widget calls `invalidate()` when something it shows changes; the renderer
  * draws dirty widgets that are in view (IntersectionObserver) in the next animation frame and
- * then sleeps: zero draw calls while nothing changes. Widgets out of view stay dirty and are
- * drawn when they scroll in. Each widget's backing store follows its CSS size times
+ * then sleeps: zero draw calls while nothing changes. Widgets out of view, or hidden by their
+ * style (visibility, zero opacity), stay dirty and are drawn when they scroll in or show. Each widget's backing store follows its CSS size times
  * devicePixelRatio (ResizeObserver, re-armed when the ratio changes). A lost context is restored without
  * a reload: three.js re-creates its programs, buffers and textures on restore and every widget
  * is drawn again.
@@ -36,6 +36,9 @@ export const MAX_BACKING_PX = 2048;
  * stays responsive while it fills in. At least one widget is drawn per frame.
  */
 const FRAME_BUDGET_MS = 30;
+
+/** How often a dirty widget hidden by its style (visibility, opacity) is looked at again. */
+const HIDDEN_RECHECK_MS = 250;
 
 /** How far outside the viewport a widget still counts as visible, so it is ready when scrolled in. */
 const VISIBILITY_MARGIN = '100px';
@@ -134,6 +137,7 @@ export class PageRenderer {
   private readonly states = new Map<RenderClient, ClientState>();
   private readonly byCanvas = new Map<Element, ClientState>();
   private frameRequest = 0;
+  private hiddenRecheck: ReturnType<typeof setTimeout> | 0 = 0;
   private idleWaiters: (() => void)[] = [];
   private readonly restoreListeners = new Set<(renderer: THREE.WebGLRenderer) => void>();
   private readonly intersection: IntersectionObserver;
@@ -207,8 +211,18 @@ export class PageRenderer {
 
   private schedule(): void {
     if (this.frameRequest || this.contextLost) return;
-    if (![...this.states.values()].some(isDrawable)) return;
-    this.frameRequest = requestAnimationFrame(() => this.frame());
+    const waiting = [...this.states.values()].filter(isWaiting);
+    if (waiting.some(isDrawable)) this.frameRequest = requestAnimationFrame(() => this.frame());
+    else if (waiting.length) this.recheckHidden();
+  }
+
+  /** Style changes fire no event: look again, now and then, while a dirty widget is hidden. */
+  private recheckHidden(): void {
+    if (this.hiddenRecheck) return;
+    this.hiddenRecheck = setTimeout(() => {
+      this.hiddenRecheck = 0;
+      this.schedule();
+    }, HIDDEN_RECHECK_MS);
   }
 
   private frame(): void {
@@ -311,7 +325,7 @@ export class PageRenderer {
   private checkIdle(): void {
     if (!this.idleWaiters.length) return;
     const states = [...this.states.values()];
-    const settled = states.every((s) => s.visible !== undefined && !(s.visible && s.dirty && s.width > 0));
+    const settled = states.every((s) => s.visible !== undefined && !isDrawable(s));
     const busy = this.frameRequest !== 0 || (!settled && !this.contextLost);
     if (busy) return;
     const waiters = this.idleWaiters;
@@ -356,8 +370,21 @@ export class PageRenderer {
   }
 }
 
-function isDrawable(s: ClientState): boolean {
+/** Dirty, in view and of some size: drawn in the next frame unless its style hides it. */
+function isWaiting(s: ClientState): boolean {
   return s.dirty && s.visible === true && s.width > 0 && s.height > 0;
+}
+
+function isDrawable(s: ClientState): boolean {
+  return isWaiting(s) && !hiddenByStyle(s.client.canvas);
+}
+
+/**
+ * `visibility: hidden` or zero opacity on the canvas or an ancestor: in view for the
+ * IntersectionObserver, but nothing a person can see.
+ */
+function hiddenByStyle(canvas: HTMLCanvasElement): boolean {
+  return canvas.checkVisibility?.({ opacityProperty: true, visibilityProperty: true }) === false;
 }
 
 /**
