@@ -49,7 +49,7 @@ for (const [how, hide] of [
     await page.waitForTimeout(600); // two of the renderer's looks at hidden widgets
     expect((await stats(page)).perWidget['a']!.frames, 'no draw while hidden').toBe(before.perWidget['a']!.frames);
     expect(hidden.drawCalls).toBe(before.drawCalls);
-    await style.evaluate((el) => el.remove());
+    await style.evaluate((el) => (el as ChildNode).remove());
     await expect.poll(async () => (await stats(page)).perWidget['a']!.frames).toBe(before.perWidget['a']!.frames + 1);
   });
 }
@@ -164,6 +164,8 @@ test('a lost WebGL context is restored without a reload and every widget redrawn
     (window as unknown as { __lose: WEBGL_lose_context }).__lose.loseContext();
   });
   await expect.poll(async () => (await stats(page)).contextLosses).toBe(1);
+  // Every widget says so while it waits.
+  for (const id of ['#a', '#b']) await expect(page.locator(id).locator('.messages')).toContainText('The graphics context was lost; restoring');
   // A change while the context is lost must not throw and must show after the restore.
   await page.evaluate(() => { document.querySelector<PbrMaterial>('#a')!.roughness = 0.8; });
   await page.evaluate(() => (window as unknown as { __lose: WEBGL_lose_context }).__lose.restoreContext());
@@ -173,8 +175,31 @@ test('a lost WebGL context is restored without a reload and every widget redrawn
   expect(after.perWidget['b']!.frames).toBeGreaterThan(before.perWidget['b']!.frames);
   await expectRendered(page, '#a');
   await expectRendered(page, '#b');
+  for (const id of ['#a', '#b']) await expect(page.locator(id).locator('.messages')).toBeHidden();
   expect(await page.evaluate(() => (window as unknown as { __sameDocument?: boolean }).__sameDocument)).toBe(true);
   expect((await contextCounts(page)).webgl).toBe(1);
+  expect(log.errors).toEqual([]);
+});
+
+test('a context that never comes back: after a wait every widget offers a retry, which starts a new context and redraws', async ({ page }) => {
+  await countContexts(page);
+  const log = captureConsole(page);
+  await page.goto('/tests/e2e/fixtures/two.html');
+  const before = await waitIdle(page);
+  await page.evaluate(() => window.__pbrRenderer!.renderer.getContext().getExtension('WEBGL_lose_context')!.loseContext());
+  // Never restored: after CONTEXT_RESTORE_WAIT_MS (3 s) the message changes and offers a button.
+  const retry = page.locator('#b').getByRole('button', { name: 'Start the graphics again' });
+  await expect(retry).toBeVisible({ timeout: 10_000 });
+  await expect(page.locator('#a').locator('.messages')).toContainText('has not come back');
+  await retry.focus();
+  await page.keyboard.press('Enter');
+  for (const id of ['#a', '#b']) await expect(page.locator(id).locator('.messages')).toBeHidden();
+  const after = await waitIdle(page);
+  expect(after.perWidget['a']!.frames).toBeGreaterThan(before.perWidget['a']!.frames);
+  await expectRendered(page, '#a');
+  await expectRendered(page, '#b');
+  expect(after.contexts, 'a new context').toBe(2);
+  expect(log.warnings.filter((w) => w.includes('WebGL context')), 'one warning for the page per state').toHaveLength(2);
   expect(log.errors).toEqual([]);
 });
 

@@ -37,6 +37,12 @@ export const MAX_BACKING_PX = 2048;
  */
 const FRAME_BUDGET_MS = 30;
 
+/** How long a lost context may take to come back before the widgets offer to start a new one. */
+export const CONTEXT_RESTORE_WAIT_MS = 3000;
+
+/** The shared context as the widgets tell their reader: working, lost (restoring), or not coming back. */
+export type ContextState = 'ok' | 'lost' | 'gone';
+
 /** How often a dirty widget hidden by its style (visibility, opacity) is looked at again. */
 const HIDDEN_RECHECK_MS = 250;
 
@@ -140,6 +146,9 @@ export class PageRenderer {
   private hiddenRecheck: ReturnType<typeof setTimeout> | 0 = 0;
   private idleWaiters: (() => void)[] = [];
   private readonly restoreListeners = new Set<(renderer: THREE.WebGLRenderer) => void>();
+  private readonly contextListeners = new Set<(state: ContextState) => void>();
+  private contextState: ContextState = 'ok';
+  private goneTimer: ReturnType<typeof setTimeout> | 0 = 0;
   private readonly intersection: IntersectionObserver;
   private readonly resize: ResizeObserver;
 
@@ -177,6 +186,30 @@ export class PageRenderer {
   onContextRestored(listener: (renderer: THREE.WebGLRenderer) => void): () => void {
     this.restoreListeners.add(listener);
     return () => this.restoreListeners.delete(listener);
+  }
+
+  /** Told whenever the context is lost, gives up coming back, or works again. */
+  onContextState(listener: (state: ContextState) => void): () => void {
+    this.contextListeners.add(listener);
+    return () => this.contextListeners.delete(listener);
+  }
+
+  get context(): ContextState {
+    return this.contextState;
+  }
+
+  /**
+   * Give up on a lost context: a new three.js renderer on a new canvas (a new WebGL context),
+   * then what a restore does (every scene's GPU work again, every widget redrawn).
+   */
+  retry(): void {
+    if (!this.contextLost) return;
+    const old = this.gl;
+    this.gl = null;
+    this.glCanvas = null;
+    old?.dispose();
+    this.contextLost = false;
+    this.contextBack(this.createRenderer());
   }
 
   /** Mark every client dirty (after a context restore, say). */
@@ -333,6 +366,21 @@ export class PageRenderer {
     for (const w of waiters) w();
   }
 
+  private contextBack(renderer: THREE.WebGLRenderer): void {
+    clearTimeout(this.goneTimer);
+    for (const l of this.restoreListeners) l(renderer);
+    this.setContextState('ok');
+    this.invalidateAll();
+  }
+
+  private setContextState(state: ContextState): void {
+    if (state === this.contextState) return;
+    this.contextState = state;
+    if (state === 'lost') console.warn('[pbr] The WebGL context was lost; waiting for the browser to restore it.');
+    if (state === 'gone') console.warn(`[pbr] The WebGL context has not come back after ${CONTEXT_RESTORE_WAIT_MS / 1000} s; the widgets offer a retry.`);
+    for (const l of this.contextListeners) l(state);
+  }
+
   private createRenderer(): THREE.WebGLRenderer {
     const canvas = document.createElement('canvas');
     canvas.width = 1;
@@ -350,18 +398,21 @@ export class PageRenderer {
     // GLSL compile errors name shaders/<file>:<line>, not lines of the concatenated source.
     installShaderErrorReporting(renderer);
     canvas.addEventListener('webglcontextlost', () => {
+      if (canvas !== this.glCanvas) return; // a renderer given up by retry()
       this.contextLost = true;
       this.stats.contextLosses++;
       if (this.frameRequest) cancelAnimationFrame(this.frameRequest);
       this.frameRequest = 0;
+      this.setContextState('lost');
+      this.goneTimer = setTimeout(() => this.setContextState('gone'), CONTEXT_RESTORE_WAIT_MS);
       this.checkIdle();
     });
     canvas.addEventListener('webglcontextrestored', () => {
+      if (canvas !== this.glCanvas) return;
       // three.js has already re-initialised its state in its own listener (added first).
       this.contextLost = false;
       this.stats.contextRestores++;
-      for (const l of this.restoreListeners) l(renderer);
-      this.invalidateAll();
+      this.contextBack(renderer);
     });
     this.gl = renderer;
     this.glCanvas = canvas;

@@ -24,7 +24,8 @@ import { ReactiveElement, adoptStyles, type CSSResultGroup, type PropertyValues 
 import type { ChangeSource, ParamChange, ParamStore, Schema, Values } from '../../state/schema';
 import { ParamStore as Store, attributeToName } from '../../state/schema';
 import { unknownAttributeMessage, unknownAttributes } from './attributes';
-import { renderMessageBox } from './messages';
+import { renderMessageBox, type MessageAction } from './messages';
+import { getPageRenderer, type ContextState } from '../../gl/core/renderer';
 import { attributeText } from '../../format';
 
 /** Attributes some widgets share, declared once: see `static commonAttributes`. */
@@ -90,6 +91,7 @@ export abstract class PbrElement<S extends Schema> extends ReactiveElement {
   protected readonly store: ParamStore<S>;
   protected readonly root: ShadowRoot;
   private readonly ownMessages = new Map<string, string>();
+  private messageAction: MessageAction | null = null;
   private readonly autoId: string;
   private readonly attributeWatcher = new MutationObserver(() => this.checkUnknownAttributes());
   private readonly nameByAttribute: Map<string, string>;
@@ -176,6 +178,16 @@ export abstract class PbrElement<S extends Schema> extends ReactiveElement {
     this.showMessages();
   }
 
+  /** The page's WebGL context was lost, gave up coming back, or works again (./renderer.ts tells). */
+  contextStateChanged(state: ContextState): void {
+    const message = CONTEXT_MESSAGES[state];
+    this.messageAction = state === 'gone' && message ? { message, label: 'Start the graphics again', run: () => getPageRenderer().retry() } : null;
+    // Not setMessage: the page renderer warns once for the page, not once per widget.
+    if (message) this.ownMessages.set(CONTEXT_KEY, message);
+    else this.ownMessages.delete(CONTEXT_KEY);
+    this.showMessages();
+  }
+
   /** A parameter took a new value: the widget updates what shows it (before `change` fires). */
   protected abstract paramChanged(change: ParamChange): void;
 
@@ -208,7 +220,7 @@ export abstract class PbrElement<S extends Schema> extends ReactiveElement {
   /** Re-render the message box (the element with class "messages"). */
   protected showMessages(): void {
     const box = this.root.querySelector<HTMLElement>('.messages');
-    if (box) renderMessageBox(box, this.messages);
+    if (box) renderMessageBox(box, this.messages, this.messageAction);
   }
 
   /** Fire `change` for a value that is not a schema parameter (the lobe's `compare`). */
@@ -238,6 +250,13 @@ export abstract class PbrElement<S extends Schema> extends ReactiveElement {
 }
 
 const ATTRIBUTE_KEY = 'attribute:';
+const CONTEXT_KEY = 'context';
+/** What every widget says about the shared WebGL context (null: nothing to say). */
+const CONTEXT_MESSAGES: Readonly<Record<ContextState, string | null>> = {
+  ok: null,
+  lost: 'The graphics context was lost; restoring…',
+  gone: 'The graphics context was lost and has not come back.',
+};
 
 const templates = new WeakMap<object, HTMLTemplateElement>();
 
