@@ -22,8 +22,8 @@ function declarations(): Plugin {
         sideEffects: true,
         exports: { '.': { types: './pbr-lab.d.ts', import: './pbr-lab.js' } },
         // The declarations name three.js's and Lit's types (both are bundled in pbr-lab.js).
-        peerDependencies: { '@types/three': '>=0.187', lit: '^3.3' },
-        peerDependenciesMeta: { '@types/three': { optional: true }, lit: { optional: true } },
+        peerDependencies: { '@types/three': '>=0.187', '@lit/reactive-element': '^2.1' },
+        peerDependenciesMeta: { '@types/three': { optional: true }, '@lit/reactive-element': { optional: true } },
       };
       writeFileSync(`${OUT_DIR}/package.json`, `${JSON.stringify(pkg, null, 2)}\n`);
     },

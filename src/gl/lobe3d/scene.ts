@@ -19,7 +19,10 @@ export const LOBE_FOV_DEG = 32;
 const TARGET = new THREE.Vector3(0, 0.35, 0);
 /** Length of the n, v and mirror arrows (the lobe's largest radius is 1). */
 const ARROW_LENGTH = 1.2;
-const ARROW_COLOURS = { normal: 0xffffff, view: 0x56b4e9, mirror: 0xe69f00 } as const;
+/** The arrows' colours (the 3D view's key shows the same). */
+export const ARROW_COLOURS = { normal: 0xffffff, view: 0x56b4e9, mirror: 0xe69f00 } as const;
+/** The surface's colour map, low to high BRDF value. */
+export const SURFACE_COLOR_MAP = VIRIDIS;
 
 function toThree(d: Vec3): THREE.Vector3 {
   return new THREE.Vector3(d[0], d[2], -d[1]);
@@ -60,7 +63,7 @@ export class Lobe3dScene {
     const colours = new Float32Array(mesh.levels.length * 3);
     const c = new THREE.Color();
     for (let i = 0; i < mesh.levels.length; i++) {
-      const [r, g, b] = sampleColorMap(VIRIDIS, mesh.levels[i]!);
+      const [r, g, b] = sampleColorMap(SURFACE_COLOR_MAP, mesh.levels[i]!);
       c.setRGB(r, g, b, THREE.SRGBColorSpace); // converted to the linear working space
       colours[3 * i] = c.r;
       colours[3 * i + 1] = c.g;

@@ -20,13 +20,14 @@
  * Shadow DOM is made in the constructor (the widgets' views need their elements before the
  * element is connected); the styles are adopted stylesheets (Lit's `static styles`).
  */
-import { ReactiveElement, adoptStyles, type CSSResultGroup, type PropertyValues } from 'lit';
+import { ReactiveElement, adoptStyles, type CSSResultGroup, type PropertyValues } from '@lit/reactive-element';
 import type { ChangeSource, ParamChange, ParamStore, Schema, Values } from '../../state/schema';
 import { ParamStore as Store, attributeToName } from '../../state/schema';
 import { unknownAttributeMessage, unknownAttributes } from './attributes';
 import { renderMessageBox, type MessageAction } from './messages';
 import { getPageRenderer, type ContextState } from '../../gl/core/renderer';
 import { attributeText } from '../../format';
+import { setHtml } from './html';
 
 /** Attributes some widgets share, declared once: see `static commonAttributes`. */
 export type CommonAttribute = 'compact' | 'label' | 'controls';
@@ -265,7 +266,7 @@ function templateOf(ctor: PbrElementClass): HTMLTemplateElement {
   let t = templates.get(ctor);
   if (!t) {
     t = document.createElement('template');
-    t.innerHTML = ctor.template;
+    setHtml(t, ctor.template);
     templates.set(ctor, t);
   }
   return t;

@@ -3,7 +3,7 @@
  * controller that registers the widget with the page renderer while it is connected and
  * forgets it when it is removed.
  */
-import type { ReactiveController, ReactiveControllerHost } from 'lit';
+import type { ReactiveController, ReactiveControllerHost } from '@lit/reactive-element';
 import type * as THREE from 'three';
 import { getPageRenderer, type ClientHandle, type ContextState, type RenderClient } from '../../gl/core/renderer';
 

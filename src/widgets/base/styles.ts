@@ -1,5 +1,5 @@
 /** The stylesheets widgets adopt: the shared one first, then the widget's own CSS file. */
-import { unsafeCSS, type CSSResult } from 'lit';
+import { unsafeCSS, type CSSResult } from '@lit/reactive-element';
 import WIDGET_CSS from './widget.css?inline';
 import PLOTS_CSS from './plots.css?inline';
 

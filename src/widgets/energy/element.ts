@@ -26,6 +26,7 @@ import { legendItems } from './legend';
 import { EnergyPanel } from './panel';
 import { curveReadouts, headlineHtml, type EnergyReadout, type PanelId } from './readout';
 import { ENERGY_TEMPLATE } from './template';
+import { setHtml } from '../base/html';
 
 export type { CursorReadout, EnergyCurveReadout, EnergyReadout } from './readout';
 export { curveName } from './readout';
@@ -148,7 +149,7 @@ export class PbrEnergy extends PbrElement<EnergySchema> {
     this.panels.albedo.render(this.curves.albedoDrawn(), highlight, p.roughness);
     this.panels.average.render(this.curves.averageCurves(), highlight, p.roughness);
     const { single, compensated } = this.curves.headline(p.roughness, p.geometry);
-    this.els.headline.innerHTML = headlineHtml(single, compensated);
+    setHtml(this.els.headline, headlineHtml(single, compensated));
   }
 }
 

@@ -12,6 +12,7 @@ import {
   coincidentNote, cursorDescription, cursorValuesText, curveName, keyId, valueTableHtml,
   type CursorReadout, type PanelId,
 } from './readout';
+import { setHtml } from '../base/html';
 
 /** What differs between the two plots. */
 export interface PanelView {
@@ -220,7 +221,7 @@ export class EnergyPanel {
     }
     const { xName, yName } = this.view;
     setAttrs(this.target, { 'aria-valuenow': r.x.toFixed(4), 'aria-valuetext': `${xName} ${r.x.toFixed(3)}: ${cursorValuesText(r)}` });
-    this.table.innerHTML = valueTableHtml(r, xName, yName);
+    setHtml(this.table, valueTableHtml(r, xName, yName));
     this.desc.textContent = cursorDescription(r, xName);
   }
 }

@@ -20,7 +20,7 @@
  * resolves once the ground truth has all its samples; `pixelValues(i)` gives sphere i pixel by
  * pixel with each pixel's n.v. Keys and pointer: ./interaction.ts.
  */
-import type { PropertyValues } from 'lit';
+import type { PropertyValues } from '@lit/reactive-element';
 import type { WebGLRenderer } from 'three';
 import type { RenderClient } from '../../gl/core/renderer';
 import { spherePixels } from '../../gl/furnace/layout';

@@ -24,7 +24,7 @@
  * imported dynamically (./modules.ts), the environment decoded, then precomputed once per page
  * and shared.
  */
-import type { PropertyValues } from 'lit';
+import type { PropertyValues } from '@lit/reactive-element';
 import type { ChangeScope } from '../../gl/ibl/engine';
 import { IBL_SCHEMA, type IblParamName, type IblParams, type IblSchema } from '../../state/ibl';
 import type { ParamChange } from '../../state/schema';

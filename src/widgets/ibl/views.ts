@@ -3,7 +3,7 @@
  * with a RendererHandle), drawn on demand. `paintView` picks the view's drawing; the views
  * themselves are ./compare-view.ts, ./environment-view.ts, ./mips-view.ts and ./lut-view.ts.
  */
-import type { ReactiveControllerHost } from 'lit';
+import type { ReactiveControllerHost } from '@lit/reactive-element';
 import type { WebGLRenderer } from 'three';
 import type { RenderClient } from '../../gl/core/renderer';
 import type { DisplayOptions } from '../../gl/ibl/display';

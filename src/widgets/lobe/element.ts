@@ -14,7 +14,7 @@
  * switch is shown, and a 2D-only lobe makes no WebGL context). `readout` holds the plotted
  * numbers (./readout.ts). Pointer and keys: ./interaction.ts.
  */
-import { unsafeCSS } from 'lit';
+import { unsafeCSS } from '@lit/reactive-element';
 import type { Material } from '../../brdf';
 import { hexToLinear } from '../../color/srgb';
 import { attributeText, quoted } from '../../format';
@@ -35,8 +35,9 @@ import type { ThetaInput } from './interaction';
 import { PolarLobeView } from './polar-view';
 import { legendItems, readoutHtml, type LobeElementReadout, type LobeViewState } from './readout';
 import { LOBE_TEMPLATE } from './template';
-import { Lobe3dView, type Lobe3dState } from './view3d';
+import { Lobe3dView, key3dCss, type Lobe3dState } from './view3d';
 import STYLES from './styles.css?inline';
+import { setHtml } from '../base/html';
 
 export type { LobeElementReadout } from './readout';
 export type { Lobe3dState } from './view3d';
@@ -63,7 +64,7 @@ export class PbrLobe extends PbrElement<LobeSchema> {
   static override extraAttributes = ['compare', 'follow-pick', 'view'];
   static override template = LOBE_TEMPLATE;
   /** The shared rules, then plots.css, then the lobe's own (the cascade order it always had). */
-  static override styles = [WIDGET_STYLES, PLOT_STYLES, unsafeCSS(STYLES)];
+  static override styles = [WIDGET_STYLES, PLOT_STYLES, unsafeCSS(STYLES), unsafeCSS(key3dCss())];
 
   private readonly polarView: PolarLobeView;
   private readonly view3d: Lobe3dView;
@@ -244,7 +245,7 @@ export class PbrLobe extends PbrElement<LobeSchema> {
     this.polarView.render(plot, state);
     this.view3d.render(plot, state);
     this.renderLegend(plot);
-    this.els.readout.innerHTML = readoutHtml(plot);
+    setHtml(this.els.readout, readoutHtml(plot));
     return plot;
   }
 

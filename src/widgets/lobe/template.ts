@@ -8,7 +8,7 @@ export const LOBE_TEMPLATE = `
     <div class="plot-wrap"></div>
     <div class="view3d" hidden>
       <canvas tabindex="0" role="img" aria-describedby="help3d"></canvas>
-      <p class="key3d" aria-hidden="true"><span style="background:#fff"></span>n<span style="background:#56b4e9"></span>v<span style="background:#e69f00"></span>mirror<span style="background:linear-gradient(90deg,#440154,#21908d,#fde725)"></span>low to high value</p>
+      <p class="key3d" aria-hidden="true"><span class="key-normal"></span>n<span class="key-view"></span>v<span class="key-mirror"></span>mirror<span class="key-surface"></span>low to high value</p>
       <p id="help3d" class="sr-only">Arrow keys or dragging orbit the camera.</p>
       <div class="theta3d" hidden></div>
     </div>

@@ -9,7 +9,8 @@
  */
 import type { WebGLRenderer } from 'three';
 import { getPageRenderer, type ClientHandle, type RenderClient } from '../../gl/core/renderer';
-import { Lobe3dScene } from '../../gl/lobe3d/scene';
+import { ARROW_COLOURS, Lobe3dScene, SURFACE_COLOR_MAP } from '../../gl/lobe3d/scene';
+import { colorMapCss } from '../../color/colorMaps';
 import { buildLobeMesh, signedIncidenceAngle, type LobeMesh } from '../../plots/lobe3d';
 import { RAD_TO_DEG, type LobePlot } from '../../plots/lobe-plot';
 import { installOrbitKeys, installOrbitPointer, type OrbitTarget } from './interaction';
@@ -127,4 +128,12 @@ export class Lobe3dView implements LobeView, RenderClient, OrbitTarget {
     const camera = { azimuth: this.azimuth, elevation: this.elevation };
     this.canvas.setAttribute('aria-label', view3dLabel(this.last.plot, this.last.state, this.mesh, camera));
   }
+}
+
+/** The 3D key's swatches, in the colours the scene draws (a stylesheet: no inline style in the markup). */
+export function key3dCss(): string {
+  const hex = (c: number) => `#${c.toString(16).padStart(6, '0')}`;
+  const { normal, view, mirror } = ARROW_COLOURS;
+  return `.key-normal { background: ${hex(normal)}; } .key-view { background: ${hex(view)}; } .key-mirror { background: ${hex(mirror)}; }
+.key-surface { background: ${colorMapCss(SURFACE_COLOR_MAP)}; }`;
 }

@@ -10,7 +10,7 @@
  * CONTROL_GROUPS). Pointer and keys: ./interaction.ts. A pick fires `pbr-pick` (bubbles,
  * composed) with `detail: PickDetail` (./pick.ts).
  */
-import type { PropertyValues } from 'lit';
+import type { PropertyValues } from '@lit/reactive-element';
 import type { WebGLRenderer } from 'three';
 import { alphaFromRoughness, specularF0 } from '../../brdf/index';
 import type { RenderClient } from '../../gl/core/renderer';
