@@ -59,7 +59,35 @@ function fresnel(model: ResolvedModel, VdotH: number, F0: Vec3): Vec3 {
  * v or l at or below the horizon (n.v <= 0, n.l <= 0) or h undefined (l = -v).
  * Directions need not be unit length; zero-length ones give null.
  */
+/**
+ * The steps of evaluateTerms that a lesson may replace (src/brdf/lesson.ts, the twin of
+ * shaders/lesson/*.glsl): roughness to alpha, F0, Fresnel, then the terms and lobes as computed.
+ */
+export interface TermSteps {
+  alpha(roughness: number): number;
+  F0(m: Material): Vec3;
+  fresnel(model: ResolvedModel, VdotH: number, F0: Vec3): Vec3;
+  /** D, G, V and F of `t` after any switch; returns the F the diffuse weight 1 - F uses. */
+  terms(t: BrdfTerms): Vec3;
+  /** The lobes of `t` after any switch. */
+  lobes(t: BrdfTerms): void;
+}
+
+/** The reference's own steps: evaluateTerms exactly. */
+export const REFERENCE_STEPS: TermSteps = {
+  alpha: (roughness) => alphaFromRoughness(roughness),
+  F0: specularF0,
+  fresnel: (model, VdotH, F0) => fresnel(model, VdotH, F0),
+  terms: (t) => t.F,
+  lobes: () => {},
+};
+
 export function evaluateTerms(m: Material, nIn: Vec3, vIn: Vec3, lIn: Vec3, modelIn?: Model): BrdfTerms | null {
+  return evaluateTermsWith(m, nIn, vIn, lIn, modelIn, REFERENCE_STEPS);
+}
+
+/** evaluateTerms with some steps replaced (the lessons' switches and mistakes, the GPU's precision). */
+export function evaluateTermsWith(m: Material, nIn: Vec3, vIn: Vec3, lIn: Vec3, modelIn: Model | undefined, steps: TermSteps): BrdfTerms | null {
   const model = resolveModel(modelIn);
   const n = normalize(nIn);
   const v = normalize(vIn);
@@ -76,17 +104,25 @@ export function evaluateTerms(m: Material, nIn: Vec3, vIn: Vec3, lIn: Vec3, mode
   const NxH2 = lengthSq(cross(n, h));
 
   const roughness = clamp(m.roughness, 0, 1);
-  const alpha = alphaFromRoughness(roughness);
+  const alpha = steps.alpha(roughness);
   const metallic = clamp(m.metallic, 0, 1);
-  const F0 = specularF0(m);
-  const D = D_GGX(NdotH, NxH2, alpha);
-  const G = G_BY_MODEL[model.geometry](NdotV, NdotL, alpha);
-  const V = V_BY_MODEL[model.geometry](NdotV, NdotL, alpha);
-  const F = fresnel(model, VdotH, F0);
+  const F0 = steps.F0(m);
+  const t: BrdfTerms = {
+    n, v, l, h, NdotV, NdotL, NdotH, VdotH, alpha, F0,
+    D: D_GGX(NdotH, NxH2, alpha),
+    G: G_BY_MODEL[model.geometry](NdotV, NdotL, alpha),
+    V: V_BY_MODEL[model.geometry](NdotV, NdotL, alpha),
+    F: steps.fresnel(model, VdotH, F0),
+    multiScatter: ZERO, specular: ZERO, diffuse: ZERO,
+  };
+  const diffuseF = steps.terms(t);
+  const { D, V, F } = t;
   const ms = model.multiScatter ? multiScatterLobe(model, F0, NdotV, NdotL, roughness) : ZERO;
-  const specular: Vec3 = [D * V * F[0] + ms[0], D * V * F[1] + ms[1], D * V * F[2] + ms[2]];
-  const diffuse = diffuseLobe(model, m, F, metallic, NdotV, NdotL, dot(l, h), roughness);
-  return { n, v, l, h, NdotV, NdotL, NdotH, VdotH, alpha, F0, D, G, V, F, multiScatter: ms, specular, diffuse };
+  t.multiScatter = ms;
+  t.specular = [D * V * F[0] + ms[0], D * V * F[1] + ms[1], D * V * F[2] + ms[2]];
+  t.diffuse = diffuseLobe(model, m, diffuseF, metallic, NdotV, NdotL, dot(l, h), roughness);
+  steps.lobes(t);
+  return t;
 }
 
 function diffuseLobe(model: ResolvedModel, m: Material, F: Vec3, metallic: number, NdotV: number, NdotL: number, LdotH: number, roughness: number): Vec3 {

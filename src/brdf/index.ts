@@ -5,8 +5,10 @@
 export type { Vec3 } from './vec3';
 export type { Material, Model, ResolvedModel, GeometryModel, FresnelModel, DiffuseModel } from './models';
 export { DEFAULT_MODEL, GEOMETRY_MODELS, FRESNEL_MODELS, DIFFUSE_MODELS, resolveModel, allModels } from './models';
-export type { BrdfValue, BrdfTerms } from './evaluateBrdf';
-export { evaluateBrdf, evaluateTerms, specularF0 } from './evaluateBrdf';
+export type { BrdfValue, BrdfTerms, TermSteps } from './evaluateBrdf';
+export { evaluateBrdf, evaluateTerms, evaluateTermsWith, REFERENCE_STEPS, specularF0 } from './evaluateBrdf';
+export type { LessonSwitches } from './lesson';
+export { evaluateLessonTerms, lessonSteps, REFERENCE_SWITCHES, roughnessFloor } from './lesson';
 export { splitSum, directionalAlbedo, averageAlbedo } from './albedo';
 export * from './constants';
 

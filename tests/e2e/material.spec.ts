@@ -6,6 +6,7 @@
 import type { PbrMaterial } from '../../src/widgets/material/element.ts';
 import { expect, test, type Page } from '@playwright/test';
 import type { BrdfTerms, Material, Model, Vec3 } from '../../src/brdf/index.ts';
+import { MIN_ROUGHNESS_MEDIUMP } from '../../src/brdf/constants.ts';
 import { canvasPixels, captureConsole, expectRendered, waitIdle } from './helpers';
 
 const deg = Math.PI / 180;
@@ -129,6 +130,27 @@ test.describe('pixel picking', () => {
     await expect(panel).toBeVisible();
     const dText = ref.D.toPrecision(4);
     await expect(panel.getByRole('row', { name: /^D / })).toContainText(dText);
+  });
+
+  test('the pick describes the picture: the mediump roughness floor and the mistake switches apply to it', async ({ page }) => {
+    await page.goto('/tests/e2e/fixtures/two.html');
+    await waitIdle(page);
+    await page.evaluate(() => {
+      const a = document.querySelector('#a')!;
+      a.setAttribute('precision', 'mediump');
+      a.setAttribute('roughness', '0');
+      a.setAttribute('mistake-no-fresnel', '');
+    });
+    await waitIdle(page);
+    const canvas = page.locator('#a canvas');
+    const box = (await canvas.boundingBox())!;
+    await canvas.click({ position: { x: box.width / 2, y: box.height / 2 } });
+    const pick = (await readout(page, '#a')).pick;
+    // The picture draws roughness 0 at mediump's floor, 0.089 (alpha = 0.089^2), not highp's 0.01.
+    expect(pick.terms.alpha).toBe(MIN_ROUGHNESS_MEDIUMP ** 2);
+    // F = F0 (the mistake) at every angle: 0.04 for this dielectric.
+    for (let i = 0; i < 3; i++) expect(pick.terms.F[i]).toBe(pick.terms.F0[i]);
+    expect(pick.terms.F0[0]).toBeCloseTo(0.04, 12);
   });
 
   test('picking follows the material: a new roughness updates the terms at the same point', async ({ page }) => {

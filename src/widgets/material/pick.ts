@@ -2,8 +2,8 @@
  * The picked point of <pbr-material>: every term at that pixel from the TS reference (what the
  * `pbr-pick` event carries and a <pbr-lobe follow-pick> follows), and its table.
  */
-import type { BrdfTerms, BrdfValue, Material, ResolvedModel, Vec3 } from '../../brdf/index';
-import { alphaFromRoughness, directionalReflectance, evaluateBlinnPhong, evaluateBrdf, evaluateTerms } from '../../brdf/index';
+import type { BrdfTerms, BrdfValue, LessonSwitches, Material, ResolvedModel, Vec3 } from '../../brdf/index';
+import { alphaFromRoughness, directionalReflectance, evaluateBlinnPhong, evaluateLessonTerms, roughnessFloor } from '../../brdf/index';
 import { directionFromAngles } from '../../gl/material/view';
 import { materialFromParams, modelFromParams } from '../../gl/material/params';
 import type { LinkableTerm, MaterialParams } from '../../state/material';
@@ -24,7 +24,10 @@ export interface PickDetail {
   model: ResolvedModel;
   /** The shading model the sphere shows ('blinn-phong' is the legacy baseline of lesson 2). */
   shading: 'cook-torrance' | 'blinn-phong';
-  /** The reference terms at (n, v, l), or null where the BRDF is zero (light below the horizon). */
+  /**
+   * The terms at (n, v, l) as the picture computes them (the reference with the lesson's switches,
+   * mistakes and precision floor), or null where the BRDF is zero (light below the horizon).
+   */
   terms: BrdfTerms | null;
   /** f_r at (n, v, l) as the sphere computes it: Cook-Torrance (= terms) or legacy Blinn-Phong. */
   lobes: BrdfValue;
@@ -44,8 +47,20 @@ export interface PickHit {
   v: Vec3;
 }
 
+/** The switches, mistakes and precision the picture is drawn with (the same variant parameters). */
+export function lessonSwitches(p: MaterialParams): LessonSwitches {
+  return {
+    termD: p.termD, termG: p.termG, termF: p.termF, termDiffuse: p.termDiffuse, termSpecular: p.termSpecular,
+    mistakeLinearRoughness: p.mistakeLinearRoughness, mistakeNoFresnel: p.mistakeNoFresnel, mistakeZeroF0: p.mistakeZeroF0,
+    precision: p.precision,
+  };
+}
+
+const ZERO: Vec3 = [0, 0, 0];
+
 /**
- * The pick of one point under the current parameters. R(v), the slow part, depends only on the
+ * The pick of one point under the current parameters, as the picture computes it: the lesson's
+ * term switches and mistakes and the precision's roughness floor (src/brdf/lesson.ts). R(v), the slow part, depends only on the
  * material, the model, the shading and the point's n and v (not on the lights or the display),
  * so it is kept and recomputed only when one of those changes.
  */
@@ -56,19 +71,27 @@ export class PickEvaluator {
     const material = materialFromParams(p);
     const model = modelFromParams(p);
     const l = directionFromAngles(p.lightAzimuth, p.lightElevation);
-    const terms = evaluateTerms(material, hit.n, hit.v, l, model);
+    const switches = lessonSwitches(p);
+    const terms = evaluateLessonTerms(material, hit.n, hit.v, l, model, switches);
     const shading = p.shading;
-    const brdf = (toLight: Vec3): BrdfValue => shading === 'blinn-phong'
-      ? evaluateBlinnPhong(material, hit.n, hit.v, toLight)
-      : evaluateBrdf(material, hit.n, hit.v, toLight, model);
-    const reflectance = this.reflectance(brdf, material, model, shading, hit.n, hit.v);
+    const brdf = (toLight: Vec3): BrdfValue => {
+      if (shading === 'blinn-phong') {
+        // shadeBlinnPhong (shaders/lesson/shading.glsl): the legacy lobes, the lobe switches kept.
+        const legacy = evaluateBlinnPhong(material, hit.n, hit.v, toLight);
+        return { diffuse: switches.termDiffuse ? legacy.diffuse : ZERO, specular: switches.termSpecular ? legacy.specular : ZERO };
+      }
+      const t = evaluateLessonTerms(material, hit.n, hit.v, toLight, model, switches);
+      return t ? { diffuse: t.diffuse, specular: t.specular } : { diffuse: ZERO, specular: ZERO };
+    };
+    const reflectance = this.reflectance(brdf, material, model, shading, switches, hit.n, hit.v);
     return { canvas: { x: hit.x, y: hit.y }, point: hit.point, n: hit.n, v: hit.v, l, material, model, shading, terms, lobes: brdf(l), reflectance };
   }
 
   private reflectance(
-    brdf: (toLight: Vec3) => BrdfValue, material: Material, model: ResolvedModel, shading: PickDetail['shading'], n: Vec3, v: Vec3,
+    brdf: (toLight: Vec3) => BrdfValue, material: Material, model: ResolvedModel, shading: PickDetail['shading'], switches: LessonSwitches,
+    n: Vec3, v: Vec3,
   ): Vec3 {
-    const key: unknown[] = [shading, ...material.albedo, material.metallic, material.roughness, ...Object.values(model), ...n, ...v];
+    const key: unknown[] = [shading, ...material.albedo, material.metallic, material.roughness, ...Object.values(model), ...Object.values(switches), ...n, ...v];
     const cached = this.cache;
     if (cached && cached.key.length === key.length && cached.key.every((k, i) => Object.is(k, key[i]))) {
       return [...cached.value];
@@ -77,7 +100,7 @@ export class PickEvaluator {
       const f = brdf(toLight);
       return [f.diffuse[0] + f.specular[0], f.diffuse[1] + f.specular[1], f.diffuse[2] + f.specular[2]];
     };
-    const value = directionalReflectance(total, n, v, alphaFromRoughness(material.roughness), PICK_REFLECTANCE_PHI_STEPS);
+    const value = directionalReflectance(total, n, v, alphaFromRoughness(material.roughness, roughnessFloor(switches.precision)), PICK_REFLECTANCE_PHI_STEPS);
     this.cache = { key, value };
     return [...value];
   }
