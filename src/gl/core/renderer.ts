@@ -212,6 +212,12 @@ export class PageRenderer {
     this.contextBack(this.createRenderer());
   }
 
+  /** Drop the stats of a widget that left the page for good (the key comes back if it returns). */
+  forget(renderId: string): void {
+    if ([...this.states.keys()].some((c) => c.renderId === renderId)) return;
+    delete this.stats.perWidget[renderId];
+  }
+
   /** Mark every client dirty (after a context restore, say). */
   invalidateAll(): void {
     for (const s of this.states.values()) s.dirty = true;
@@ -234,7 +240,21 @@ export class PageRenderer {
     this.resize.unobserve(state.client.canvas);
     this.states.delete(state.client);
     this.byCanvas.delete(state.client.canvas);
+    this.shrinkSharedCanvas();
     this.checkIdle();
+  }
+
+  /** The shared drawing buffer back to the largest widget still on the page (1 x 1 for none). */
+  private shrinkSharedCanvas(): void {
+    const canvas = this.glCanvas;
+    if (!canvas || !this.gl || this.contextLost) return;
+    let w = 1;
+    let h = 1;
+    for (const s of this.states.values()) {
+      w = Math.max(w, s.width);
+      h = Math.max(h, s.height);
+    }
+    if (canvas.width > w || canvas.height > h) this.gl.setSize(Math.min(canvas.width, w), Math.min(canvas.height, h), false);
   }
 
   private invalidate(state: ClientState): void {

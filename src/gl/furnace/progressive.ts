@@ -99,6 +99,16 @@ export class FurnaceProgress {
     this.pictureWanted = true;
   }
 
+  /** The widget left the page: its float targets go; a later draw makes them and integrates again. */
+  release(): void {
+    this.view.dispose();
+    this.configDirty = true;
+    this.samplesRead = 0;
+    this.truthData = null;
+    this.fastData = null;
+    this.size = null;
+  }
+
   /** After a lost context came back: the float targets' contents are gone; integrate again. */
   contextRestored(): void {
     this.pictureWanted = true;

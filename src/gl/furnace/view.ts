@@ -240,7 +240,11 @@ export class FurnaceView {
     this.fast = null;
   }
 
+  /** Give the float targets back; a later configure makes new ones. */
   dispose(): void {
     this.disposeTargets();
+    this.size = null;
+    this.state = null;
+    this.samples = 0;
   }
 }

@@ -69,6 +69,9 @@ export class Lobe3dScene {
       colours[3 * i + 1] = c.g;
       colours[3 * i + 2] = c.b;
     }
+    // three.js frees an attribute's GL buffer only when its geometry is disposed, not when the
+    // attribute is replaced: give the old ones back first (the next draw uploads the new ones).
+    if (this.geometry.getAttribute('position')) this.geometry.dispose();
     this.geometry.setAttribute('position', new THREE.BufferAttribute(mesh.positions, 3));
     this.geometry.setAttribute('color', new THREE.BufferAttribute(colours, 3));
     this.geometry.setIndex(new THREE.BufferAttribute(mesh.indices, 1));
@@ -97,8 +100,15 @@ export class Lobe3dScene {
     renderer.render(this.scene, this.camera);
   }
 
+  /**
+   * Give back what the scene holds on the GPU (every geometry's buffers and every material's
+   * program use); the objects stay, and three.js uploads them again if the scene is drawn again.
+   */
   dispose(): void {
-    this.geometry.dispose();
-    (this.surface.material as THREE.Material).dispose();
+    this.scene.traverse((o) => {
+      const { geometry, material } = o as Partial<THREE.Mesh>;
+      geometry?.dispose();
+      for (const m of Array.isArray(material) ? material : material ? [material] : []) m.dispose();
+    });
   }
 }

@@ -12,27 +12,41 @@ interface ContextAware {
   contextStateChanged?(state: ContextState): void;
 }
 
+/**
+ * How long a removed widget keeps its GPU resources: a move (removed, then added elsewhere in
+ * the same task or soon after) keeps them; a widget that stays removed gives them back.
+ */
+export const RELEASE_DELAY_MS = 1000;
+
+export interface RendererHandleOptions {
+  /** Runs after a lost context comes back (float targets lose their contents: progressive work starts again). */
+  onRestored?: (renderer: THREE.WebGLRenderer) => void;
+  /** Runs RELEASE_DELAY_MS after the widget left the page: dispose what it made on the GPU. */
+  onRelease?: () => void;
+}
+
 export class RendererHandle implements ReactiveController {
   private handle: ClientHandle | null = null;
+  private releaseTimer: ReturnType<typeof setTimeout> | 0 = 0;
   private unlistenRestore: (() => void) | null = null;
   private unlistenContext: (() => void) | null = null;
 
-  /**
-   * `client` draws (usually the host element itself); `onRestored`, if given, runs after a lost
-   * context comes back (float targets lose their contents: progressive work starts again).
-   */
+  /** `client` draws (usually the host element itself). */
   constructor(
     private readonly host: ReactiveControllerHost & ContextAware,
     private readonly client: RenderClient,
-    private readonly onRestored?: (renderer: THREE.WebGLRenderer) => void,
+    private readonly options: RendererHandleOptions = {},
   ) {
     host.addController(this);
   }
 
   hostConnected(): void {
+    clearTimeout(this.releaseTimer);
+    this.releaseTimer = 0;
     const page = getPageRenderer();
+    const { onRestored } = this.options;
     this.handle ??= page.register(this.client);
-    if (this.onRestored) this.unlistenRestore ??= page.onContextRestored(this.onRestored);
+    if (onRestored) this.unlistenRestore ??= page.onContextRestored(onRestored);
     const tell = (state: ContextState) => this.host.contextStateChanged?.(state);
     this.unlistenContext ??= page.onContextState(tell);
     tell(page.context);
@@ -46,6 +60,11 @@ export class RendererHandle implements ReactiveController {
     this.unlistenRestore = null;
     this.unlistenContext?.();
     this.unlistenContext = null;
+    this.releaseTimer = setTimeout(() => {
+      this.releaseTimer = 0;
+      this.options.onRelease?.();
+      getPageRenderer().forget(this.client.renderId);
+    }, RELEASE_DELAY_MS);
   }
 
   /** Mark the widget dirty: it is drawn in the next frame if it is in view. */

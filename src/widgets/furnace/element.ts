@@ -54,7 +54,10 @@ export class PbrFurnace extends PbrElement<FurnaceSchema> implements RenderClien
 
   readonly canvas: HTMLCanvasElement;
   private readonly progress = new FurnaceProgress(() => this.store.values, () => this.groundTruthComplete());
-  private readonly renderer = new RendererHandle(this, this, () => this.progress.contextRestored());
+  private readonly renderer = new RendererHandle(this, this, {
+    onRestored: () => this.progress.contextRestored(),
+    onRelease: () => this.progress.release(),
+  });
   private readonly picture: FurnaceCanvas;
   private readonly els: {
     progress: HTMLElement; progressBar: HTMLProgressElement; live: HTMLElement; legend: HTMLElement;

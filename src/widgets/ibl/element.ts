@@ -75,7 +75,11 @@ export class PbrIbl extends PbrElement<IblSchema> {
     this.frame = this.root.querySelector<HTMLElement>('.frame')!;
     this.status = this.root.querySelector<HTMLElement>('.status')!;
     this.ctx = { params: this.store.values, engine: null, mods: null };
-    this.views = new IblViews(this, this.renderId, this.ctx, () => this.ctx.engine?.contextRestored());
+    this.views = new IblViews(this, this.renderId, this.ctx, () => this.ctx.engine?.contextRestored(), () => {
+      // Off the page for good: its own images go (the page's shared precomputation stays).
+      this.ctx.engine?.dispose();
+      this.ctx.engine = null;
+    });
     // In the template's order: the renderer draws (and the engine works) in registration order.
     this.compareView = new CompareView(this.root, this.views, this.ctx);
     this.environmentView = new EnvironmentView(this.root, this.views, this.ctx);

@@ -47,7 +47,8 @@ export class ViewClient implements RenderClient {
 
 /**
  * The widget's views by kind, each registered with the page renderer while the element is
- * connected. The first view's handle also runs `onRestored` after a lost context comes back.
+ * connected. The first view's handle also runs `onRestored` after a lost context comes back,
+ * and `onRelease` once the widget has left the page (./../base/renderer.ts).
  */
 export class IblViews {
   private readonly views = new Map<ViewKind, { client: ViewClient; handle: RendererHandle }>();
@@ -58,12 +59,14 @@ export class IblViews {
     private readonly renderId: string,
     private readonly ctx: IblContext,
     private readonly onRestored: () => void,
+    private readonly onRelease: () => void,
   ) {}
 
   /** Add a canvas as the view `kind`, drawn by `drawer` once the engine is there. */
   add(kind: ViewKind, canvas: HTMLCanvasElement, drawer: Drawer): void {
     const client = new ViewClient(`${this.renderId}/${kind}`, canvas, (r, w, h) => this.paint(kind, r, w, h));
-    const handle = new RendererHandle(this.host, client, this.views.size === 0 ? this.onRestored : undefined);
+    // The first view's handle speaks for the widget: restore and release.
+    const handle = new RendererHandle(this.host, client, this.views.size === 0 ? { onRestored: this.onRestored, onRelease: this.onRelease } : {});
     this.views.set(kind, { client, handle });
     this.drawers.set(kind, drawer);
   }

@@ -9,6 +9,7 @@
  */
 import type { WebGLRenderer } from 'three';
 import { getPageRenderer, type ClientHandle, type RenderClient } from '../../gl/core/renderer';
+import { RELEASE_DELAY_MS } from '../base/renderer';
 import { ARROW_COLOURS, Lobe3dScene, SURFACE_COLOR_MAP } from '../../gl/lobe3d/scene';
 import { colorMapCss } from '../../color/colorMaps';
 import { buildLobeMesh, signedIncidenceAngle, type LobeMesh } from '../../plots/lobe3d';
@@ -49,6 +50,7 @@ export class Lobe3dView implements LobeView, RenderClient, OrbitTarget {
   private azimuth = -30;
   private elevation = 25;
   private rebuilds = 0;
+  private releaseTimer: ReturnType<typeof setTimeout> | undefined;
 
   /** `host` holds the canvas; `ownerId` gives the element's renderId. */
   constructor(private readonly host: HTMLElement, private readonly ownerId: () => string) {
@@ -57,9 +59,19 @@ export class Lobe3dView implements LobeView, RenderClient, OrbitTarget {
     installOrbitKeys(this.canvas, this);
   }
 
-  /** Show (and register with the page renderer) or hide (and unregister). */
+  /**
+   * Show (and register with the page renderer) or hide (and unregister; RELEASE_DELAY_MS later,
+   * if still hidden, the scene gives its GPU buffers back).
+   */
   setEnabled(on: boolean): void {
     this.host.hidden = !on;
+    clearTimeout(this.releaseTimer);
+    if (!on) {
+      this.releaseTimer = setTimeout(() => {
+        this.scene.dispose();
+        getPageRenderer().forget(this.renderId);
+      }, RELEASE_DELAY_MS);
+    }
     if (on && !this.handle) {
       this.renderId = `${this.ownerId()}-3d`;
       this.handle = getPageRenderer().register(this);
