@@ -7,6 +7,7 @@
  * material widget is a screenshot golden (what the reader sees first; byte-stable here).
  */
 import { expect, test } from '@playwright/test';
+import { readFileSync } from 'node:fs';
 import path from 'node:path';
 import { listLessons } from '../../src/site/lessons.ts';
 import { captureConsole, contextCounts, countContexts, expectRendered, seriousAxeViolations, waitIdle } from './helpers';
@@ -16,9 +17,19 @@ const lessons = listLessons(path.join(ROOT, 'lessons'), ROOT);
 /** Every custom element of src/widgets; each exposes `messages` (its bad-input messages). */
 const WIDGET_TAGS = ['pbr-material', 'pbr-lobe', 'pbr-energy', 'pbr-furnace', 'pbr-ibl'] as const;
 
+/**
+ * 120 s for a lesson, and 60 s more for each <pbr-ibl> on it: each precomputes and converges
+ * its ground truth on SwiftShader when it scrolls in (lesson 9's three take about 65 s here on a
+ * quiet machine, twice that on a busy one).
+ */
+function lessonTimeout(file: string): number {
+  const ibl = readFileSync(file, 'utf8').split('<pbr-ibl').length - 1;
+  return 120_000 + 60_000 * ibl;
+}
+
 for (const lesson of lessons) {
   test(`${lesson.slug}: loads cleanly, widgets render, axe clean`, async ({ page }) => {
-    test.setTimeout(120_000);
+    test.setTimeout(lessonTimeout(lesson.absolute));
     const log = captureConsole(page);
     await countContexts(page);
     await page.goto(`/lessons/${lesson.slug}.html`);
