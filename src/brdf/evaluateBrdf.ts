@@ -54,12 +54,6 @@ function fresnel(model: ResolvedModel, VdotH: number, F0: Vec3): Vec3 {
 }
 
 /**
- * Every term of the BRDF at one configuration, or null where f_r is zero by definition
- * (twin of evaluateTerms in shaders/brdf/evaluateBrdf.glsl, whose invalid terms say valid = false):
- * v or l at or below the horizon (n.v <= 0, n.l <= 0) or h undefined (l = -v).
- * Directions need not be unit length; zero-length ones give null.
- */
-/**
  * The steps of evaluateTerms that a lesson may replace (src/brdf/lesson.ts, the twin of
  * shaders/lesson/*.glsl): roughness to alpha, F0, Fresnel, then the terms and lobes as computed.
  */
@@ -77,11 +71,17 @@ export interface TermSteps {
 export const REFERENCE_STEPS: TermSteps = {
   alpha: (roughness) => alphaFromRoughness(roughness),
   F0: specularF0,
-  fresnel: (model, VdotH, F0) => fresnel(model, VdotH, F0),
+  fresnel,
   terms: (t) => t.F,
   lobes: () => {},
 };
 
+/**
+ * Every term of the BRDF at one configuration, or null where f_r is zero by definition
+ * (twin of evaluateTerms in shaders/brdf/evaluateBrdf.glsl, whose invalid terms say valid = false):
+ * v or l at or below the horizon (n.v <= 0, n.l <= 0) or h undefined (l = -v).
+ * Directions need not be unit length; zero-length ones give null.
+ */
 export function evaluateTerms(m: Material, nIn: Vec3, vIn: Vec3, lIn: Vec3, modelIn?: Model): BrdfTerms | null {
   return evaluateTermsWith(m, nIn, vIn, lIn, modelIn, REFERENCE_STEPS);
 }

@@ -17,10 +17,12 @@
  * Draw on demand: a widget calls `invalidate()` when something it shows changes; the renderer
  * draws dirty widgets that are in view (IntersectionObserver) in the next animation frame and
  * then sleeps: zero draw calls while nothing changes. Widgets out of view, or hidden by their
- * style (visibility, zero opacity), stay dirty and are drawn when they scroll in or show. Each widget's backing store follows its CSS size times
- * devicePixelRatio (ResizeObserver, re-armed when the ratio changes). A lost context is restored without
+ * style (visibility, zero opacity), stay dirty and are drawn when they scroll in or show. Each
+ * widget's backing store follows its CSS size times devicePixelRatio (ResizeObserver, re-armed
+ * when the ratio changes), set in the task that redraws it. A lost context is restored without
  * a reload: three.js re-creates its programs, buffers and textures on restore and every widget
- * is drawn again.
+ * is drawn again; the widgets say so while they wait, and offer `retry()` (a new context) if
+ * the browser does not restore it.
  *
  * `window.__pbrRenderer` exposes `stats` (frames, drawCalls, perWidget) and `idle()` for tests.
  */
