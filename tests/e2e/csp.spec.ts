@@ -74,7 +74,7 @@ for (const [name, policy] of [['style-src \'self\'', STRICT], ['Trusted Types re
       await page.locator(`#${id}`).scrollIntoViewIfNeeded();
       await waitIdle(page);
     }
-    await page.evaluate(() => (document.querySelector('#ibl') as unknown as { ready?: Promise<void> }).ready);
+    await page.evaluate(() => (document.querySelector('#ibl') as unknown as { whenConverged(): Promise<void> }).whenConverged());
     expect(await violations(page)).toEqual([]);
     await page.locator('#material').scrollIntoViewIfNeeded();
     await waitIdle(page);

@@ -84,7 +84,11 @@ async function cycle(page: Page, k: number, keep = false): Promise<void> {
     stage.innerHTML = all.filter((html) => !only || html.startsWith(`<${only}`)).join('');
   }, [k, ONLY] as const);
   await waitIdle(page);
-  await page.evaluate(() => Promise.all(['pbr-furnace', 'pbr-ibl'].map((t) => (document.querySelector(t) as unknown as { ready?: Promise<void> } | null)?.ready)));
+  await page.evaluate(() => {
+    const furnace = document.querySelector('pbr-furnace') as unknown as { ready: Promise<void> } | null;
+    const ibl = document.querySelector('pbr-ibl') as unknown as { whenConverged(): Promise<void> } | null;
+    return Promise.all([furnace?.ready, ibl?.whenConverged()]);
+  });
   // Each widget drew (the split-sum image stands for <pbr-ibl>'s views).
   const drawn = await page.evaluate(() => Object.entries(window.__pbrRenderer!.stats.perWidget).filter(([k, w]) => !k.includes('/') || k.endsWith('/split-sum') ? w.frames === 0 : false).map(([k]) => k));
   expect(drawn, 'widgets that never drew').toEqual([]);
