@@ -119,19 +119,24 @@ test(`mount and unmount every widget ${CYCLES} times: GL objects, renderer bookk
   await page.setViewportSize({ width: 1200, height: 7000 });
   await page.goto('/tests/e2e/fixtures/soak.html');
   // The first cycle fills what the page shares and keeps (programs, the DFG LUT, the studio
-  // environment's precomputation): the baseline is taken after it.
+  // environment's precomputation): the baselines are taken after it.
   await cycle(page, 0, true);
   const mounted = await snapshot(page);
   await clear(page);
   await page.waitForTimeout(RELEASED_AFTER_MS);
+  const empty = await snapshot(page);
+  // One more cycle before the baseline: V8 compiles and caches the most on the first repeats.
+  await cycle(page, 1);
+  await page.waitForTimeout(RELEASED_AFTER_MS);
   const baseline = await snapshot(page);
+  expect(baseline.gl, 'a second mount makes nothing the first did not').toEqual(empty.gl);
   /** What one set of mounted widgets holds on the heap: what a leaked set would keep. */
-  const setBytes = mounted.heapBytes - baseline.heapBytes;
-  for (let k = 1; k <= CYCLES; k++) await cycle(page, k);
+  const setBytes = mounted.heapBytes - empty.heapBytes;
+  for (let k = 2; k <= CYCLES + 1; k++) await cycle(page, k);
   await page.waitForTimeout(RELEASED_AFTER_MS);
   const after = await snapshot(page);
   const perCycle = (after.heapBytes - baseline.heapBytes) / CYCLES;
-  console.log(`after 1 cycle: ${JSON.stringify(baseline)}\nafter ${CYCLES + 1}: ${JSON.stringify(after)}\n` +
+  console.log(`after 2 cycles: ${JSON.stringify(baseline)}\nafter ${CYCLES + 2}: ${JSON.stringify(after)}\n` +
     `heap: a mounted set ${(setBytes / 1024).toFixed(0)} kB, growth per cycle ${(perCycle / 1024).toFixed(0)} kB`);
   // Exactly: every object a widget made is deleted when it is released.
   expect(after.gl).toEqual(baseline.gl);
