@@ -14,7 +14,12 @@ const TOOLS = {
 
 const canApt = () => {
   const isRoot = typeof process.getuid === 'function' && process.getuid() === 0;
-  try { execSync('command -v apt-get', { stdio: 'ignore' }); return isRoot; } catch { return false; }
+  try {
+    execSync('command -v apt-get', { stdio: 'ignore' });
+    return isRoot;
+  } catch {
+    return false;
+  }
 };
 
 function ensure(name) {

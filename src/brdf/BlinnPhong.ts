@@ -50,7 +50,9 @@ export function blinnPhongSpecularColor(m: Material): Vec3 {
  */
 export function evaluateBlinnPhong(m: Material, n: Vec3, v: Vec3, l: Vec3): BrdfValue {
   const zero: BrdfValue = { diffuse: [0, 0, 0], specular: [0, 0, 0] };
-  const nn = normalize(n), vv = normalize(v), ll = normalize(l);
+  const nn = normalize(n);
+  const vv = normalize(v);
+  const ll = normalize(l);
   if (!nn || !vv || !ll || !(dot(nn, vv) > 0) || !(dot(nn, ll) > 0)) return zero;
   const h = normalize(add(vv, ll));
   if (!h) return zero;

@@ -108,12 +108,23 @@ export function evaluateTermsWith(m: Material, nIn: Vec3, vIn: Vec3, lIn: Vec3, 
   const metallic = clamp(m.metallic, 0, 1);
   const F0 = steps.F0(m);
   const t: BrdfTerms = {
-    n, v, l, h, NdotV, NdotL, NdotH, VdotH, alpha, F0,
+    n,
+    v,
+    l,
+    h,
+    NdotV,
+    NdotL,
+    NdotH,
+    VdotH,
+    alpha,
+    F0,
     D: D_GGX(NdotH, NxH2, alpha),
     G: G_BY_MODEL[model.geometry](NdotV, NdotL, alpha),
     V: V_BY_MODEL[model.geometry](NdotV, NdotL, alpha),
     F: steps.fresnel(model, VdotH, F0),
-    multiScatter: ZERO, specular: ZERO, diffuse: ZERO,
+    multiScatter: ZERO,
+    specular: ZERO,
+    diffuse: ZERO,
   };
   const diffuseF = steps.terms(t);
   const { D, V, F } = t;
@@ -126,7 +137,7 @@ export function evaluateTermsWith(m: Material, nIn: Vec3, vIn: Vec3, lIn: Vec3, 
 }
 
 function diffuseLobe(model: ResolvedModel, m: Material, F: Vec3, metallic: number, NdotV: number, NdotL: number, LdotH: number, roughness: number): Vec3 {
-  const c = (1 - metallic);
+  const c = 1 - metallic;
   if (model.diffuse === 'burley') {
     const fd = Fd_Burley(NdotV, NdotL, LdotH, roughness) * c;
     return [m.albedo[0] * fd, m.albedo[1] * fd, m.albedo[2] * fd];

@@ -30,8 +30,15 @@ export interface LessonSwitches {
 }
 
 export const REFERENCE_SWITCHES: Readonly<LessonSwitches> = {
-  termD: true, termG: true, termF: true, termDiffuse: true, termSpecular: true,
-  mistakeLinearRoughness: false, mistakeNoFresnel: false, mistakeZeroF0: false, precision: 'highp',
+  termD: true,
+  termG: true,
+  termF: true,
+  termDiffuse: true,
+  termSpecular: true,
+  mistakeLinearRoughness: false,
+  mistakeNoFresnel: false,
+  mistakeZeroF0: false,
+  precision: 'highp',
 };
 
 /** The roughness floor of a precision (MIN_ROUGHNESS_FOR_PRECISION in precision.glsl). */
@@ -47,10 +54,12 @@ export function lessonSteps(s: LessonSwitches): TermSteps {
   const floor = roughnessFloor(s.precision);
   return {
     alpha: s.mistakeLinearRoughness ? (r) => Math.max(r, floor) : (r) => alphaFromRoughness(r, floor),
-    F0: s.mistakeZeroF0 ? (m: Material): Vec3 => {
-      const metallic = clamp(m.metallic, 0, 1);
-      return [m.albedo[0] * metallic, m.albedo[1] * metallic, m.albedo[2] * metallic];
-    } : REFERENCE_STEPS.F0,
+    F0: s.mistakeZeroF0
+      ? (m: Material): Vec3 => {
+          const metallic = clamp(m.metallic, 0, 1);
+          return [m.albedo[0] * metallic, m.albedo[1] * metallic, m.albedo[2] * metallic];
+        }
+      : REFERENCE_STEPS.F0,
     fresnel: s.mistakeNoFresnel ? (_model, _VdotH, F0) => F0 : REFERENCE_STEPS.fresnel,
     terms: (t: BrdfTerms): Vec3 => {
       let diffuseF = t.F;

@@ -56,7 +56,6 @@ export function allModels(): ResolvedModel[] {
   const out: ResolvedModel[] = [];
   for (const geometry of GEOMETRY_MODELS)
     for (const fresnel of FRESNEL_MODELS)
-      for (const diffuse of DIFFUSE_MODELS)
-        for (const multiScatter of [false, true]) out.push({ geometry, fresnel, diffuse, multiScatter });
+      for (const diffuse of DIFFUSE_MODELS) for (const multiScatter of [false, true]) out.push({ geometry, fresnel, diffuse, multiScatter });
   return out;
 }

@@ -7,14 +7,7 @@
 import type { Vec3 } from './vec3';
 import type { Material, Model } from './models';
 import { resolveModel } from './models';
-import {
-  DIELECTRIC_F0,
-  HALF_VECTOR_MIN_LENGTH_SQ,
-  INV_PI,
-  MEDIUMP_FLT_MAX,
-  MIN_ROUGHNESS,
-  MIN_ROUGHNESS_MEDIUMP,
-} from './constants';
+import { DIELECTRIC_F0, HALF_VECTOR_MIN_LENGTH_SQ, INV_PI, MEDIUMP_FLT_MAX, MIN_ROUGHNESS, MIN_ROUGHNESS_MEDIUMP } from './constants';
 import { etaFromF0 } from './F_Dielectric';
 import { energyTable, lookupEnergy, lookupEnergyLost } from './integrate/energy';
 import type { BrdfValue } from './evaluateBrdf';

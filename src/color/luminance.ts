@@ -14,6 +14,9 @@ export function luminance(c: Vec3): number {
 
 /** Linear RGB to "#rrggbb" (sRGB, IEC 61966-2-1, rounded to 8 bits): what colour attributes take. */
 export function toHexColor(c: Vec3): string {
-  const byte = (x: number) => Math.round(Math.min(1, Math.max(0, linearToSrgb(Math.min(1, Math.max(0, x))))) * 255).toString(16).padStart(2, '0');
+  const byte = (x: number) =>
+    Math.round(Math.min(1, Math.max(0, linearToSrgb(Math.min(1, Math.max(0, x))))) * 255)
+      .toString(16)
+      .padStart(2, '0');
   return `#${byte(c[0])}${byte(c[1])}${byte(c[2])}`;
 }

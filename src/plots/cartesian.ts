@@ -34,8 +34,12 @@ function ticksOf(scale: ScaleLinear<number, number>, count: number): AxisTick[] 
 /** Linear x and y scales over the frame's inner rectangle, with d3 ticks (about `count` each). */
 export function xyScales(frame: PlotFrame, xDomain: [number, number], yDomain: [number, number], count = 5): XYScales {
   const { width, height, margin } = frame;
-  const x = scaleLinear().domain(xDomain).range([margin.left, width - margin.right]);
-  const y = scaleLinear().domain(yDomain).range([height - margin.bottom, margin.top]);
+  const x = scaleLinear()
+    .domain(xDomain)
+    .range([margin.left, width - margin.right]);
+  const y = scaleLinear()
+    .domain(yDomain)
+    .range([height - margin.bottom, margin.top]);
   return { x, y, xTicks: ticksOf(x, count), yTicks: ticksOf(y, count) };
 }
 
@@ -45,10 +49,19 @@ export interface XY {
 }
 
 export function linePath(points: readonly XY[], s: XYScales): string {
-  return line<XY>().x((p) => s.x(p.x)).y((p) => s.y(p.y))(points as XY[]) ?? '';
+  return (
+    line<XY>()
+      .x((p) => s.x(p.x))
+      .y((p) => s.y(p.y))(points as XY[]) ?? ''
+  );
 }
 
 /** The band between a curve and the constant `top` (the lost energy 1 - E when top = 1). */
 export function bandPath(points: readonly XY[], top: number, s: XYScales): string {
-  return area<XY>().x((p) => s.x(p.x)).y0(() => s.y(top)).y1((p) => s.y(p.y))(points as XY[]) ?? '';
+  return (
+    area<XY>()
+      .x((p) => s.x(p.x))
+      .y0(() => s.y(top))
+      .y1((p) => s.y(p.y))(points as XY[]) ?? ''
+  );
 }

@@ -12,16 +12,7 @@
  * The functions take a direction-valued lobe (`lobeAt(params, l)`), so a 3D view can sample the
  * same function over the hemisphere (`sampleHemisphere`) and colour it by value.
  */
-import {
-  evaluateBrdf,
-  evaluateBlinnPhong,
-  directionalAlbedo,
-  resolveModel,
-  type Material,
-  type Model,
-  type ResolvedModel,
-  type Vec3,
-} from '../brdf';
+import { evaluateBrdf, evaluateBlinnPhong, directionalAlbedo, resolveModel, type Material, type Model, type ResolvedModel, type Vec3 } from '../brdf';
 import { alphaFromRoughness, goldenSectionMax } from '../brdf';
 import { cross, dot, normalize, scale } from '../brdf/vec3';
 import { luminance } from '../color/luminance';
@@ -124,7 +115,6 @@ export function lobeAtAngle(params: LobeParams, t: number): LobeSample {
 }
 
 const HALF_PI = Math.PI / 2;
-
 
 /**
  * The angles at which the slice is sampled: a uniform grid over [-90, 90] deg plus a dense grid

@@ -53,7 +53,10 @@ export function radialAxis(kind: RadialScaleKind, maxValue: number, radius: numb
   const max = maxValue > 0 && Number.isFinite(maxValue) ? maxValue : 1;
   if (kind === 'log') {
     const top = 10 ** Math.ceil(Math.log10(max));
-    const scale = scaleLog().domain([top * 10 ** -LOG_DECADES, top]).range([0, radius]).clamp(true);
+    const scale = scaleLog()
+      .domain([top * 10 ** -LOG_DECADES, top])
+      .range([0, radius])
+      .clamp(true);
     const [lo, hi] = scale.domain() as [number, number];
     const format = scale.tickFormat(LOG_DECADES + 1, '~g');
     const ticks = scale
@@ -104,7 +107,11 @@ const DEG = Math.PI / 180;
 /** A grid arc of the radial axis: the upper half circle at radius r. */
 export function gridArcPath(r: number): string {
   const points = Array.from({ length: 181 }, (_, i) => ({ t: (i - 90) * DEG, r }));
-  return lineRadial<{ t: number; r: number }>().angle((d) => d.t).radius((d) => d.r)(points) ?? '';
+  return (
+    lineRadial<{ t: number; r: number }>()
+      .angle((d) => d.t)
+      .radius((d) => d.r)(points) ?? ''
+  );
 }
 
 export interface AngleTick {
@@ -118,7 +125,9 @@ export interface AngleTick {
 
 /** Spokes every 10 degrees from the normal (d3 ticks of [-90, 90]); labels every 30 degrees. */
 export function angleTicks(radius: number, labelOffset = 14): AngleTick[] {
-  const angle = scaleLinear().domain([-90, 90]).range([-Math.PI / 2, Math.PI / 2]);
+  const angle = scaleLinear()
+    .domain([-90, 90])
+    .range([-Math.PI / 2, Math.PI / 2]);
   return angle.ticks(18).map((deg) => {
     const [x, y] = polarPoint(angle(deg), radius);
     const [lx, ly] = polarPoint(angle(deg), radius + labelOffset);

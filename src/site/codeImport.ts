@@ -24,8 +24,16 @@ export interface CodeImport {
 }
 
 const LANG_BY_EXT: Readonly<Record<string, string>> = {
-  '.glsl': 'glsl', '.vert': 'glsl', '.frag': 'glsl', '.ts': 'ts', '.js': 'js', '.mjs': 'js',
-  '.css': 'css', '.html': 'html', '.json': 'json', '.md': 'md',
+  '.glsl': 'glsl',
+  '.vert': 'glsl',
+  '.frag': 'glsl',
+  '.ts': 'ts',
+  '.js': 'js',
+  '.mjs': 'js',
+  '.css': 'css',
+  '.html': 'html',
+  '.json': 'json',
+  '.md': 'md',
 };
 
 /** Parse the argument of `<<<`: `shaders/brdf/D_GGX.glsl#D_GGX` -> file and region. */
@@ -36,8 +44,7 @@ export function parseImportSpec(spec: string): { file: string; region: string | 
   return { file: s.slice(0, hash), region: s.slice(hash + 1) || null };
 }
 
-const MARKER = (kind: 'region' | 'endregion') =>
-  new RegExp(String.raw`^\s*(?://|#|<!--|/\*)\s*#${kind}\b\s*([\w.-]*)`);
+const MARKER = (kind: 'region' | 'endregion') => new RegExp(String.raw`^\s*(?://|#|<!--|/\*)\s*#${kind}\b\s*([\w.-]*)`);
 const START = MARKER('region');
 const END = MARKER('endregion');
 

@@ -116,13 +116,19 @@ function renderCodeImport(tokens: Token[], idx: number): string {
   const meta = t.meta as { file: string; region: string | null };
   const label = meta.region ? `${meta.file}, region ${meta.region}` : meta.file;
   const cls = t.info ? ` class="language-${t.info}"` : '';
-  return `<figure class="code-listing"><figcaption>From <code>${escapeHtml(meta.file)}</code>${
-    meta.region ? ` (region <code>${escapeHtml(meta.region)}</code>)` : ''}</figcaption>` +
-    `<pre tabindex="0" aria-label="Code from ${escapeHtml(label)}"><code${cls}>${escapeHtml(t.content)}\n</code></pre></figure>\n`;
+  return (
+    `<figure class="code-listing"><figcaption>From <code>${escapeHtml(meta.file)}</code>${
+      meta.region ? ` (region <code>${escapeHtml(meta.region)}</code>)` : ''
+    }</figcaption>` + `<pre tabindex="0" aria-label="Code from ${escapeHtml(label)}"><code${cls}>${escapeHtml(t.content)}\n</code></pre></figure>\n`
+  );
 }
 
 function slugify(text: string): string {
-  return text.toLowerCase().replace(/<[^>]*>/g, '').replace(/[^\p{L}\p{N}]+/gu, '-').replace(/^-|-$/g, '');
+  return text
+    .toLowerCase()
+    .replace(/<[^>]*>/g, '')
+    .replace(/[^\p{L}\p{N}]+/gu, '-')
+    .replace(/^-|-$/g, '');
 }
 
 /** ids on h2-h4 so sections can be linked. */
@@ -145,9 +151,7 @@ function headingIds(md: MarkdownIt): void {
 function containers(md: MarkdownIt): void {
   md.use(container, 'try', {
     validate: (params: string) => /^try\s*$/.test(params.trim()),
-    render: (tokens: Token[], idx: number) => tokens[idx]!.nesting === 1
-      ? '<div class="callout try"><p class="callout-title">Try this</p>\n'
-      : '</div>\n',
+    render: (tokens: Token[], idx: number) => (tokens[idx]!.nesting === 1 ? '<div class="callout try"><p class="callout-title">Try this</p>\n' : '</div>\n'),
   });
   md.use(container, 'answer', {
     validate: (params: string) => /^answer(\s|$)/.test(params.trim()),

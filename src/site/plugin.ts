@@ -76,7 +76,9 @@ export function lessonsPlugin(options: LessonsPluginOptions = {}): Plugin {
           server.config.logger.error(`[pbr-lessons] ${msg}`);
           res.statusCode = 500;
           res.setHeader('Content-Type', 'text/html; charset=utf-8');
-          res.end(`<!doctype html><html lang="en"><title>Lesson error</title><body><main><h1>Lesson error</h1><pre>${escapeHtml(msg)}</pre></main></body></html>`);
+          res.end(
+            `<!doctype html><html lang="en"><title>Lesson error</title><body><main><h1>Lesson error</h1><pre>${escapeHtml(msg)}</pre></main></body></html>`,
+          );
         }
       })();
     });

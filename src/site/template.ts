@@ -26,14 +26,15 @@ export function lessonUrl(slug: string): string {
   return `lessons/${slug}.html`;
 }
 
-
 function navLink(kind: 'prev' | 'next', link: NavLink | null): string {
   if (!link) return `<span class="nav-${kind} nav-empty"></span>`;
   const label = kind === 'prev' ? 'Previous lesson' : 'Next lesson';
   const arrow = kind === 'prev' ? '← ' : '';
   const after = kind === 'next' ? ' →' : '';
-  return `<a class="nav-${kind}" href="${escapeHtml(link.href)}" rel="${kind}"><span class="nav-label">${label}</span>` +
-    `<span class="nav-title">${arrow}${escapeHtml(link.title)}${after}</span></a>`;
+  return (
+    `<a class="nav-${kind}" href="${escapeHtml(link.href)}" rel="${kind}"><span class="nav-label">${label}</span>` +
+    `<span class="nav-title">${arrow}${escapeHtml(link.title)}${after}</span></a>`
+  );
 }
 
 export function renderLessonPage(p: LessonPage): string {
@@ -75,7 +76,6 @@ ${navLink('next', p.next)}
 /** The ordered list of lessons for the index page. */
 export function renderLessonList(lessons: readonly LessonMeta[]): string {
   if (!lessons.length) return '<p class="lesson-list-empty">No lessons yet.</p>';
-  const items = lessons.map((l) =>
-    `<li><a href="${escapeHtml(lessonUrl(l.slug))}">${escapeHtml(l.title)}</a><p>${escapeHtml(l.summary)}</p></li>`);
+  const items = lessons.map((l) => `<li><a href="${escapeHtml(lessonUrl(l.slug))}">${escapeHtml(l.title)}</a><p>${escapeHtml(l.summary)}</p></li>`);
   return `<ol class="lesson-list">\n${items.join('\n')}\n</ol>`;
 }

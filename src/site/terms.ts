@@ -72,8 +72,12 @@ function termAt(terms: readonly HTMLElement[], x: number, y: number): LinkableTe
 }
 
 function bindEquation(katexRoot: HTMLElement, terms: HTMLElement[]): void {
-  katexRoot.addEventListener('pointermove', (e) => { if (!pinned) show(termAt(terms, e.clientX, e.clientY)); });
-  katexRoot.addEventListener('pointerleave', () => { if (!pinned) show(null); });
+  katexRoot.addEventListener('pointermove', (e) => {
+    if (!pinned) show(termAt(terms, e.clientX, e.clientY));
+  });
+  katexRoot.addEventListener('pointerleave', () => {
+    if (!pinned) show(null);
+  });
 }
 
 export function installTermLinks(root: ParentNode = document): void {
@@ -93,10 +97,18 @@ export function installTermLinks(root: ParentNode = document): void {
     block.after(row);
     for (const b of row.querySelectorAll<HTMLButtonElement>('button')) {
       const t = b.dataset.showTerm as LinkableTerm;
-      b.addEventListener('pointerenter', () => { if (!pinned) show(t); });
-      b.addEventListener('pointerleave', () => { if (!pinned) show(null); });
-      b.addEventListener('focus', () => { if (!pinned) show(t); });
-      b.addEventListener('blur', () => { if (!pinned) show(null); });
+      b.addEventListener('pointerenter', () => {
+        if (!pinned) show(t);
+      });
+      b.addEventListener('pointerleave', () => {
+        if (!pinned) show(null);
+      });
+      b.addEventListener('focus', () => {
+        if (!pinned) show(t);
+      });
+      b.addEventListener('blur', () => {
+        if (!pinned) show(null);
+      });
       b.addEventListener('click', () => {
         pinned = !(pinned && active === t);
         active = null; // force a refresh of pressed states

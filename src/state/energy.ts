@@ -12,16 +12,32 @@ function choice<const T extends string>(p: Omit<EnumParam<T>, 'type'>): EnumPara
 }
 
 export const ENERGY_SCHEMA = {
-  roughness: num({ name: 'roughness', attribute: 'roughness', label: 'Roughness', unit: '', default: 1,
-    min: 0, max: 1, step: 0.01, digits: 2, help: 'Roughness of the E(n·v) curves and of the headline numbers.' }),
+  roughness: num({
+    name: 'roughness',
+    attribute: 'roughness',
+    label: 'Roughness',
+    unit: '',
+    default: 1,
+    min: 0,
+    max: 1,
+    step: 0.01,
+    digits: 2,
+    help: 'Roughness of the E(n·v) curves and of the headline numbers.',
+  }),
   geometry: { ...MATERIAL_SCHEMA.geometry, label: 'Highlighted model', default: 'smith-height-correlated' },
   multiScatter: { ...MATERIAL_SCHEMA.multiScatter, label: 'Highlight the compensated curve' },
-  view: choice({ name: 'view', attribute: 'view', label: 'Show', unit: '', default: 'both',
+  view: choice({
+    name: 'view',
+    attribute: 'view',
+    label: 'Show',
+    unit: '',
+    default: 'both',
     options: [
       { value: 'both', label: 'E(n·v) and E_avg' },
       { value: 'albedo', label: 'E(n·v) only' },
       { value: 'average', label: 'E_avg(roughness) only' },
-    ] }),
+    ],
+  }),
 } as const satisfies Schema;
 
 export type EnergySchema = typeof ENERGY_SCHEMA;

@@ -22,27 +22,70 @@ export const LOBE_SCHEMA = {
   albedo: MATERIAL_SCHEMA.albedo,
   metallic: MATERIAL_SCHEMA.metallic,
   roughness: MATERIAL_SCHEMA.roughness,
-  theta: num({ name: 'theta', attribute: 'theta', label: 'View angle θv', unit: '°', default: 45,
-    min: 0, max: MAX_VIEW_ANGLE_DEG, step: 1, digits: 1,
-    help: 'Angle between the normal and the direction to the viewer, in the plane of incidence.' }),
-  phi: num({ name: 'phi', attribute: 'phi', label: 'Slice φ', unit: '°', default: 0, min: 0, max: 90, step: 1, digits: 0,
-    help: 'Azimuth of the plotted plane from the plane of incidence (0: the plane of incidence).' }),
+  theta: num({
+    name: 'theta',
+    attribute: 'theta',
+    label: 'View angle θv',
+    unit: '°',
+    default: 45,
+    min: 0,
+    max: MAX_VIEW_ANGLE_DEG,
+    step: 1,
+    digits: 1,
+    help: 'Angle between the normal and the direction to the viewer, in the plane of incidence.',
+  }),
+  phi: num({
+    name: 'phi',
+    attribute: 'phi',
+    label: 'Slice φ',
+    unit: '°',
+    default: 0,
+    min: 0,
+    max: 90,
+    step: 1,
+    digits: 0,
+    help: 'Azimuth of the plotted plane from the plane of incidence (0: the plane of incidence).',
+  }),
   shading: MATERIAL_SCHEMA.shading,
   geometry: MATERIAL_SCHEMA.geometry,
   fresnel: MATERIAL_SCHEMA.fresnel,
   diffuse: MATERIAL_SCHEMA.diffuse,
   multiScatter: MATERIAL_SCHEMA.multiScatter,
-  quantity: choice({ name: 'quantity', attribute: 'quantity', label: 'Plot', unit: '', default: 'fr-cos',
-    options: [{ value: 'fr-cos', label: 'f_r cos θl' }, { value: 'fr', label: 'f_r alone' }] }),
-  scale: choice({ name: 'scale', attribute: 'scale', label: 'Radial scale', unit: '', default: 'linear',
-    options: [{ value: 'linear', label: 'Linear' }, { value: 'log', label: 'Logarithmic' }] }),
-  channel: choice({ name: 'channel', attribute: 'channel', label: 'Channel', unit: '', default: 'luminance',
+  quantity: choice({
+    name: 'quantity',
+    attribute: 'quantity',
+    label: 'Plot',
+    unit: '',
+    default: 'fr-cos',
+    options: [
+      { value: 'fr-cos', label: 'f_r cos θl' },
+      { value: 'fr', label: 'f_r alone' },
+    ],
+  }),
+  scale: choice({
+    name: 'scale',
+    attribute: 'scale',
+    label: 'Radial scale',
+    unit: '',
+    default: 'linear',
+    options: [
+      { value: 'linear', label: 'Linear' },
+      { value: 'log', label: 'Logarithmic' },
+    ],
+  }),
+  channel: choice({
+    name: 'channel',
+    attribute: 'channel',
+    label: 'Channel',
+    unit: '',
+    default: 'luminance',
     options: [
       { value: 'luminance', label: 'Luminance (Rec. 709)' },
       { value: 'r', label: 'Red' },
       { value: 'g', label: 'Green' },
       { value: 'b', label: 'Blue' },
-    ] }),
+    ],
+  }),
 } as const satisfies Schema;
 
 export type LobeSchema = typeof LOBE_SCHEMA;
@@ -93,9 +136,7 @@ export function parseCompare(raw: string | null): ParsedCompare {
     else spec.shading = value as LobeShading;
   }
   const empty = spec.shading === null && Object.keys(spec.model).length === 0;
-  const message = bad.length
-    ? `compare: ignored ${bad.map(quoted).join(', ')} (use key:value pairs with keys ${Object.keys(COMPARE_KEYS).join(', ')}).`
-    : null;
+  const message = bad.length ? `compare: ignored ${bad.map(quoted).join(', ')} (use key:value pairs with keys ${Object.keys(COMPARE_KEYS).join(', ')}).` : null;
   return { value: empty ? null : spec, message };
 }
 

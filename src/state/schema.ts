@@ -92,9 +92,7 @@ export function defaults<S extends Schema>(schema: S): Values<S> {
 }
 
 /** Outcome of checking one input: accepted (maybe clamped, with a message) or refused. */
-export type Checked<T> =
-  | { readonly ok: true; readonly value: T; readonly message?: string }
-  | { readonly ok: false; readonly message: string };
+export type Checked<T> = { readonly ok: true; readonly value: T; readonly message?: string } | { readonly ok: false; readonly message: string };
 
 /** An input as a message quotes it: JSON-like, at most QUOTE_MAX characters (src/format.ts). */
 function show(raw: unknown): string {

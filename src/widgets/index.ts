@@ -12,5 +12,9 @@ export { PbrLobe, type LobeElementReadout, type Lobe3dState, type LobeViewMode }
 export { PbrEnergy, type CursorReadout, type EnergyCurveReadout, type EnergyReadout } from './energy/element';
 export { PbrFurnace, type FurnaceReadout, type SphereReadout, type SpherePixelValues } from './furnace/element';
 export {
-  PbrIbl, type ComparisonImages, type IblReadout, type LutCursorReadout, type PixelReadout,
+  PbrIbl,
+  type ComparisonImages,
+  type IblReadout,
+  type LutCursorReadout,
+  type PixelReadout,
 } from './ibl/element';

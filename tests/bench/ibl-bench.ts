@@ -210,9 +210,18 @@ async function pmrem(o: { environment: EnvironmentId }) {
 
 async function sphere(o: { environment: EnvironmentId; albedo: string; metallic: number; roughness: number; samples: number; groundTruthSamples: number }) {
   const s: IblSettings = {
-    environment: o.environment, scene: 'sphere', albedo: hexToLinear(o.albedo), metallic: o.metallic, roughness: o.roughness,
-    geometry: 'smith-height-correlated', multiScatter: true, irradiance: 'sh', dominantDirection: true,
-    prefilter: { strategy: 'vndf', fis: true, samples: o.samples }, irradianceSamples: 64, groundTruthSamples: o.groundTruthSamples,
+    environment: o.environment,
+    scene: 'sphere',
+    albedo: hexToLinear(o.albedo),
+    metallic: o.metallic,
+    roughness: o.roughness,
+    geometry: 'smith-height-correlated',
+    multiScatter: true,
+    irradiance: 'sh',
+    dominantDirection: true,
+    prefilter: { strategy: 'vndf', fis: true, samples: o.samples },
+    irradianceSamples: 64,
+    groundTruthSamples: o.groundTruthSamples,
   };
   const lutTexture = getLut(renderer, 'smith-height-correlated');
   // Warm-up (compiles every program, three.js's included): until the PMREM exists.
@@ -232,7 +241,13 @@ async function sphere(o: { environment: EnvironmentId; albedo: string; metallic:
 
 /** The site's LUT as src/gl/lut/dfgLut.ts makes it (its size, evaluations and strategy), with the dominant-direction fit. */
 function siteLut() {
-  const o = { geometry: 'smith-height-correlated' as const, size: DFG_LUT_DEFAULT_SIZE, samples: DFG_LUT_SAMPLES, strategy: DFG_LUT_STRATEGY, dominantDirection: true };
+  const o = {
+    geometry: 'smith-height-correlated' as const,
+    size: DFG_LUT_DEFAULT_SIZE,
+    samples: DFG_LUT_SAMPLES,
+    strategy: DFG_LUT_STRATEGY,
+    dominantDirection: true,
+  };
   return { ...lut(o), size: o.size, samples: o.samples, strategy: o.strategy };
 }
 

@@ -30,8 +30,18 @@ const SPHERE_MATERIALS = [
 const SPHERE_PREFILTER_SAMPLES = 128;
 const SPHERE_GROUND_TRUTH_SAMPLES = 256;
 
-interface LevelError { level: number; roughness: number; relativeRmse: number; relativeMax: number }
-interface Mode { name: string; rmse: number; maxAbsError: number; precomputeMs: number }
+interface LevelError {
+  level: number;
+  roughness: number;
+  relativeRmse: number;
+  relativeMax: number;
+}
+interface Mode {
+  name: string;
+  rmse: number;
+  maxAbsError: number;
+  precomputeMs: number;
+}
 
 test('IBL benchmark: LUT, prefiltered chain, PMREM, sphere', async ({ page }) => {
   await page.goto('/tests/bench/ibl-bench.html');
@@ -42,7 +52,13 @@ test('IBL benchmark: LUT, prefiltered chain, PMREM, sphere', async ({ page }) =>
   for (const size of LUT_SIZES)
     for (const samples of LUT_SAMPLES)
       for (const strategy of LUT_STRATEGIES) {
-        const r = await page.evaluate((o) => window.iblBench.lut(o), { geometry: 'smith-height-correlated' as const, size, samples, strategy, dominantDirection: false });
+        const r = await page.evaluate((o) => window.iblBench.lut(o), {
+          geometry: 'smith-height-correlated' as const,
+          size,
+          samples,
+          strategy,
+          dominantDirection: false,
+        });
         lut.push({ size, samples, strategy, maxError: r.maxError, meanError: r.meanError, ms: r.ms });
         console.log(`LUT ${size}^2 ${strategy} ${samples}: max ${r.maxError.toExponential(2)} in ${r.ms.toFixed(0)} ms`);
       }
@@ -59,7 +75,9 @@ test('IBL benchmark: LUT, prefiltered chain, PMREM, sphere', async ({ page }) =>
           const r = await page.evaluate((o) => window.iblBench.prefilter(o), { environment, strategy, fis, samples });
           const method = `${strategy.toUpperCase()}${fis ? ' + FIS' : ''}`;
           prefilter.push({ environment, method, samples, ms: r.prefilterMs + r.environmentMs, levels: r.levels });
-          console.log(`prefilter ${environment} ${method} ${samples}: ${r.levels.map((l) => l.relativeRmse.toFixed(3)).join(' ')} in ${(r.prefilterMs + r.environmentMs).toFixed(0)} ms`);
+          console.log(
+            `prefilter ${environment} ${method} ${samples}: ${r.levels.map((l) => l.relativeRmse.toFixed(3)).join(' ')} in ${(r.prefilterMs + r.environmentMs).toFixed(0)} ms`,
+          );
         }
     const p = await page.evaluate((o) => window.iblBench.pmrem(o), { environment });
     prefilter.push({ environment, method: `three.js PMREM (${p.size}² faces)`, samples: null, ms: p.ms, levels: p.levels });
@@ -70,10 +88,21 @@ test('IBL benchmark: LUT, prefiltered chain, PMREM, sphere', async ({ page }) =>
   for (const environment of SPHERE_ENVIRONMENTS)
     for (const m of SPHERE_MATERIALS) {
       const st = await page.evaluate((o) => window.iblBench.sphere(o), {
-        environment, albedo: m.albedo, metallic: m.metallic, roughness: m.roughness,
-        samples: SPHERE_PREFILTER_SAMPLES, groundTruthSamples: SPHERE_GROUND_TRUTH_SAMPLES,
+        environment,
+        albedo: m.albedo,
+        metallic: m.metallic,
+        roughness: m.roughness,
+        samples: SPHERE_PREFILTER_SAMPLES,
+        groundTruthSamples: SPHERE_GROUND_TRUTH_SAMPLES,
       });
-      sphere.push({ environment, material: m.name, groundTruthSamples: st.groundTruthSamples, pixels: st.pixels, groundTruthMean: st.groundTruthMean, modes: st.modes });
+      sphere.push({
+        environment,
+        material: m.name,
+        groundTruthSamples: st.groundTruthSamples,
+        pixels: st.pixels,
+        groundTruthMean: st.groundTruthMean,
+        modes: st.modes,
+      });
       console.log(`sphere ${environment} ${m.name}: ${st.modes.map((x) => `${x.name} ${x.rmse.toPrecision(3)} (${x.precomputeMs.toFixed(0)} ms)`).join(', ')}`);
     }
 
@@ -86,7 +115,10 @@ test('IBL benchmark: LUT, prefiltered chain, PMREM, sphere', async ({ page }) =>
       'Prefiltered chain error: RMSE over 256 Fibonacci directions and RGB, divided by the mean of the reference, per mip (mip m holds roughness 1 - sqrt(1 - m / 5)); the reference is the prefilter integral evaluated against the equirect itself with 8192 MIS samples per technique. Mip 0 (the mirror) is a copy and not listed.',
       `Sphere: ${SPHERE_GROUND_TRUTH_SAMPLES} ground-truth samples per pixel, ${SPHERE_PREFILTER_SAMPLES} VNDF + FIS prefilter samples, SH irradiance, errors in linear radiance on the same pixels; precompute = environment cube + prefiltered chain + SH (ours) or PMREMGenerator.fromEquirectangular (three.js).`,
     ],
-    lut, siteLut, prefilter, sphere,
+    lut,
+    siteLut,
+    prefilter,
+    sphere,
   };
   const resultsDir = join(here, 'results');
   mkdirSync(resultsDir, { recursive: true });
@@ -97,7 +129,14 @@ test('IBL benchmark: LUT, prefiltered chain, PMREM, sphere', async ({ page }) =>
   writeFileSync(join(publicDir, 'ibl.json'), `${JSON.stringify(results, null, 2)}\n`);
 });
 
-function markdown(r: { generated: string; machine: string; lut: { size: number; samples: number; strategy: string; maxError: number; ms: number }[]; siteLut: { size: number; samples: number; strategy: string; maxError: number; ms: number }; prefilter: { environment: string; method: string; samples: number | null; ms: number; levels: LevelError[] }[]; sphere: { environment: string; material: string; pixels: number; groundTruthMean: number; modes: Mode[] }[] }): string {
+function markdown(r: {
+  generated: string;
+  machine: string;
+  lut: { size: number; samples: number; strategy: string; maxError: number; ms: number }[];
+  siteLut: { size: number; samples: number; strategy: string; maxError: number; ms: number };
+  prefilter: { environment: string; method: string; samples: number | null; ms: number; levels: LevelError[] }[];
+  sphere: { environment: string; material: string; pixels: number; groundTruthMean: number; modes: Mode[] }[];
+}): string {
   const e = (x: number) => x.toExponential(1);
   const lines: string[] = [`<!-- generated by tests/bench/ibl.bench.spec.ts (npm run bench), ${r.generated}, ${r.machine} -->`, ''];
   lines.push('DFG LUT, max error against the TS quadrature (height-correlated Smith) and time:', '');
@@ -109,18 +148,27 @@ function markdown(r: { generated: string; machine: string; lut: { size: number; 
       const rows = LUT_STRATEGIES.map((s) => r.lut.find((x) => x.size === size && x.samples === samples && x.strategy === s)!);
       lines.push(`| ${size}² | ${samples} | ${rows.map((x) => e(x.maxError)).join(' | ')} | ${rows.map((x) => x.ms.toFixed(0)).join(' | ')} |`);
     }
-  lines.push('', `The site's LUT (${r.siteLut.size}², ${r.siteLut.strategy}, ${r.siteLut.samples} evaluations, with the dominant-direction fit in its third channel): max error ${e(r.siteLut.maxError)}, ${r.siteLut.ms.toFixed(0)} ms.`);
+  lines.push(
+    '',
+    `The site's LUT (${r.siteLut.size}², ${r.siteLut.strategy}, ${r.siteLut.samples} evaluations, with the dominant-direction fit in its third channel): max error ${e(r.siteLut.maxError)}, ${r.siteLut.ms.toFixed(0)} ms.`,
+  );
   lines.push('', 'Prefiltered chain, relative RMSE per mip against the prefilter integral, and time (environment cube + chain):', '');
   const levels = r.prefilter[0]?.levels ?? [];
   lines.push(`| environment | method | samples | ${levels.map((l) => `mip ${l.level} (r ${l.roughness.toFixed(2)})`).join(' | ')} | ms |`);
   lines.push(`|---|---|---|${levels.map(() => '---|').join('')}---|`);
-  for (const p of r.prefilter) lines.push(`| ${p.environment} | ${p.method} | ${p.samples ?? '—'} | ${p.levels.map((l) => l.relativeRmse.toFixed(3)).join(' | ')} | ${p.ms.toFixed(0)} |`);
+  for (const p of r.prefilter)
+    lines.push(`| ${p.environment} | ${p.method} | ${p.samples ?? '—'} | ${p.levels.map((l) => l.relativeRmse.toFixed(3)).join(' | ')} | ${p.ms.toFixed(0)} |`);
   lines.push('', 'Sphere against the Monte Carlo ground truth (linear radiance, same pixels):', '');
-  lines.push('| environment | material | split sum RMSE | split sum max | split sum precompute (ms) | three.js RMSE | three.js max | PMREM (ms) |', '|---|---|---|---|---|---|---|---|');
+  lines.push(
+    '| environment | material | split sum RMSE | split sum max | split sum precompute (ms) | three.js RMSE | three.js max | PMREM (ms) |',
+    '|---|---|---|---|---|---|---|---|',
+  );
   for (const s of r.sphere) {
     const [a, b] = [s.modes.find((m) => m.name === 'split-sum')!, s.modes.find((m) => m.name === 'three-pmrem')!];
     const g = (x: number) => x.toPrecision(3);
-    lines.push(`| ${s.environment} | ${s.material} | ${g(a.rmse)} | ${g(a.maxAbsError)} | ${a.precomputeMs.toFixed(0)} | ${g(b.rmse)} | ${g(b.maxAbsError)} | ${b.precomputeMs.toFixed(0)} |`);
+    lines.push(
+      `| ${s.environment} | ${s.material} | ${g(a.rmse)} | ${g(a.maxAbsError)} | ${a.precomputeMs.toFixed(0)} | ${g(b.rmse)} | ${g(b.maxAbsError)} | ${b.precomputeMs.toFixed(0)} |`,
+    );
   }
   return `${lines.join('\n')}\n`;
 }

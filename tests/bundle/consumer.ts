@@ -4,8 +4,17 @@
  * Type-checked by `npm run test:bundle`, never run.
  */
 import type {
-  PbrEnergy, PbrFurnace, PbrIbl, PbrLobe, PbrMaterial,
-  EnergyReadout, FurnaceReadout, IblReadout, LobeElementReadout, MaterialReadout, PickDetail,
+  PbrEnergy,
+  PbrFurnace,
+  PbrIbl,
+  PbrLobe,
+  PbrMaterial,
+  EnergyReadout,
+  FurnaceReadout,
+  IblReadout,
+  LobeElementReadout,
+  MaterialReadout,
+  PickDetail,
 } from 'pbr-lab';
 
 const sphere: PbrMaterial = document.createElement('pbr-material');

@@ -6,7 +6,11 @@
 import { expect, test } from '@playwright/test';
 import { seriousAxeViolations, waitIdle } from './helpers';
 
-for (const [name, url] of [['index', '/'], ['sample lesson', '/lessons/00-sample.html'], ['bad input', '/tests/e2e/fixtures/bad.html']] as const) {
+for (const [name, url] of [
+  ['index', '/'],
+  ['sample lesson', '/lessons/00-sample.html'],
+  ['bad input', '/tests/e2e/fixtures/bad.html'],
+] as const) {
   test(`axe: no serious or critical violations on the ${name}`, async ({ page }) => {
     await page.goto(url);
     await waitIdle(page);
@@ -46,7 +50,8 @@ test.describe('reduced motion', () => {
     await page.goto('/lessons/00-sample.html');
     await waitIdle(page);
     const durations = await page.evaluate(() =>
-      [...document.querySelectorAll('.term-link, .term-buttons button')].map((el) => getComputedStyle(el).transitionDuration));
+      [...document.querySelectorAll('.term-link, .term-buttons button')].map((el) => getComputedStyle(el).transitionDuration),
+    );
     expect(durations.length).toBeGreaterThan(0);
     expect(durations.every((d) => d.split(',').every((x) => parseFloat(x) === 0))).toBe(true);
   });

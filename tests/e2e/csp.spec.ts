@@ -40,7 +40,10 @@ test.beforeAll(() => {
   // of src/ or shaders/, this spec builds it again.
   const bundle = path.join(BUNDLE, 'pbr-lab.js');
   if (!existsSync(bundle) || statSync(bundle).mtimeMs < Math.max(newest(path.join(ROOT, 'src')), newest(path.join(ROOT, 'shaders')))) {
-    execFileSync(process.execPath, [path.join(ROOT, 'node_modules/vite/bin/vite.js'), 'build', '--config', 'vite.widgets.config.ts'], { cwd: ROOT, stdio: 'inherit' });
+    execFileSync(process.execPath, [path.join(ROOT, 'node_modules/vite/bin/vite.js'), 'build', '--config', 'vite.widgets.config.ts'], {
+      cwd: ROOT,
+      stdio: 'inherit',
+    });
   }
 });
 
@@ -61,15 +64,20 @@ async function serveHost(page: Page, policy: string): Promise<void> {
 
 const violations = (page: Page) => page.evaluate(() => (window as unknown as { __violations: string[] }).__violations);
 
-for (const [name, policy] of [['style-src \'self\'', STRICT], ['Trusted Types required', TRUSTED_TYPES]] as const) {
+for (const [name, policy] of [
+  ["style-src 'self'", STRICT],
+  ['Trusted Types required', TRUSTED_TYPES],
+] as const) {
   test(`the widget bundle under a strict CSP (${name}): every widget draws and lays out, no violation`, async ({ page }) => {
     test.setTimeout(120_000);
     const log = captureConsole(page);
     await serveHost(page, policy);
     await page.goto(`${HOST}page.html`);
-    await page.waitForFunction(() => customElements.get('pbr-ibl') !== undefined, null, { timeout: 15_000 }).catch(() => {
-      throw new Error(`the bundle did not define the widgets: ${log.errors.join(' | ')}`);
-    });
+    await page
+      .waitForFunction(() => customElements.get('pbr-ibl') !== undefined, null, { timeout: 15_000 })
+      .catch(() => {
+        throw new Error(`the bundle did not define the widgets: ${log.errors.join(' | ')}`);
+      });
     for (const id of ['material', 'lobe', 'energy', 'furnace', 'ibl']) {
       await page.locator(`#${id}`).scrollIntoViewIfNeeded();
       await waitIdle(page);
@@ -92,7 +100,16 @@ for (const [name, policy] of [['style-src \'self\'', STRICT], ['Trusted Types re
     await page.evaluate(() => document.body.setAttribute('style', 'outline: 1px solid red'));
     await expect.poll(async () => (await violations(page)).length).toBeGreaterThan(0);
     if (policy === TRUSTED_TYPES) {
-      expect(await page.evaluate(() => { try { document.body.innerHTML = '<p>x</p>'; return 'written'; } catch { return 'refused'; } })).toBe('refused');
+      expect(
+        await page.evaluate(() => {
+          try {
+            document.body.innerHTML = '<p>x</p>';
+            return 'written';
+          } catch {
+            return 'refused';
+          }
+        }),
+      ).toBe('refused');
     }
   });
 }

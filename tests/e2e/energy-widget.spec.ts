@@ -132,7 +132,10 @@ test('the shaded band is the lost energy 1 - E of the highlighted model', async 
     area += x0 * y1 - x1 * y0;
   }
   area = Math.abs(area) / 2;
-  const curve = r.albedo.find((c: { geometry: string; multiScatter: boolean }) => c.geometry === 'smith-height-correlated' && !c.multiScatter).points as { x: number; y: number }[];
+  const curve = r.albedo.find((c: { geometry: string; multiScatter: boolean }) => c.geometry === 'smith-height-correlated' && !c.multiScatter).points as {
+    x: number;
+    y: number;
+  }[];
   let lost = 0;
   for (let i = 1; i < curve.length; i++) lost += ((2 - curve[i]!.y - curve[i - 1]!.y) / 2) * (curve[i]!.x - curve[i - 1]!.x);
   expect(Math.abs(area - lost)).toBeLessThan(1e-4);
@@ -159,7 +162,10 @@ test('the read-out cursor: keyboard and hover', async ({ page }) => {
   await cursor.press('ArrowRight');
   r = await readout(page);
   expect(r.cursor.albedo.x).toBeCloseTo(1 / 64, 15);
-  await expect(cursor).toHaveAttribute('aria-valuetext', new RegExp(`^n·v 0\\.016: Schlick-GGX ${directionalAlbedo(1 / 64, 1, { geometry: 'schlick-ggx' }).toFixed(3)}`));
+  await expect(cursor).toHaveAttribute(
+    'aria-valuetext',
+    new RegExp(`^n·v 0\\.016: Schlick-GGX ${directionalAlbedo(1 / 64, 1, { geometry: 'schlick-ggx' }).toFixed(3)}`),
+  );
 
   // Hover at n·v = 0.5: the cursor snaps to that node.
   const box = (await page.locator('#energy figure.albedo svg.overlay').boundingBox())!;
@@ -201,7 +207,11 @@ test('roughness slider: a change event per accepted value, then new curves', asy
   await expect(page.locator('#energy .headline')).toContainText('roughness 0.90');
   // An attribute fires it too.
   await page.evaluate(() => document.querySelector('#energy')!.setAttribute('view', 'albedo'));
-  expect(await page.evaluate(() => (window as unknown as { changes: unknown[] }).changes.at(-1))).toEqual({ name: 'view', value: 'albedo', source: 'attribute' });
+  expect(await page.evaluate(() => (window as unknown as { changes: unknown[] }).changes.at(-1))).toEqual({
+    name: 'view',
+    value: 'albedo',
+    source: 'attribute',
+  });
 });
 
 test('an unknown attribute: a visible message naming the nearest one, and one console warning', async ({ page }) => {

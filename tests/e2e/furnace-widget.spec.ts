@@ -58,7 +58,10 @@ test.describe('white metal', () => {
     expect(r.samples).toBe(1024);
     // The picture is refreshed at most every PRESENT_INTERVAL_MS while the sum grows (plus the
     // first and the last), however many batches that took: on this machine about 1 frame in 6.
-    const [elapsed, interval] = await page.evaluate(async (url) => [performance.now(), (await import(url)).PRESENT_INTERVAL_MS as number], '/src/gl/furnace/progressive.ts');
+    const [elapsed, interval] = await page.evaluate(
+      async (url) => [performance.now(), (await import(url)).PRESENT_INTERVAL_MS as number],
+      '/src/gl/furnace/progressive.ts',
+    );
     const { frames, pictures } = (await stats(page)).perWidget['furnace']!;
     expect(pictures).toBeGreaterThanOrEqual(2);
     expect(pictures, `${pictures} pictures in ${frames} frames over ${Math.round(elapsed)} ms`).toBeLessThanOrEqual(2 + Math.ceil(elapsed / interval));
@@ -66,15 +69,22 @@ test.describe('white metal', () => {
     for (const s of r.spheres) {
       expect(s.compensated).toBe(true);
       expect([s.albedo, s.metallic]).toEqual(['#ffffff', 1]);
-      for (const [which, e] of [['truth', s.truth], ['fast', s.fast]] as const) {
+      for (const [which, e] of [
+        ['truth', s.truth],
+        ['fast', s.fast],
+      ] as const) {
         // min and max run over every pixel of the sphere, n.v from 1 down to the rim's.
         for (const [what, x] of Object.entries(e)) expect(Math.abs(x - 1), `r=${s.roughness} ${which}.${what} = ${x}`).toBeLessThanOrEqual(COMPENSATED_BAR);
       }
     }
-    console.log(r.spheres.map((s) => `r=${s.roughness}: truth ${s.truth.min.toFixed(4)}..${s.truth.max.toFixed(4)}, fast ${s.fast.min.toFixed(4)}..${s.fast.max.toFixed(4)}`).join('\n'));
+    console.log(
+      r.spheres
+        .map((s) => `r=${s.roughness}: truth ${s.truth.min.toFixed(4)}..${s.truth.max.toFixed(4)}, fast ${s.fast.min.toFixed(4)}..${s.fast.max.toFixed(4)}`)
+        .join('\n'),
+    );
   });
 
-  test('without compensation: the ground truth is directionalAlbedo at each pixel\'s n.v, and the GPU is its TS twin', async ({ page }) => {
+  test("without compensation: the ground truth is directionalAlbedo at each pixel's n.v, and the GPU is its TS twin", async ({ page }) => {
     test.setTimeout(120_000);
     const r = await open(page, 'samples=1024');
     const model: Model = { geometry: 'schlick-ggx', multiScatter: false };
@@ -90,7 +100,9 @@ test.describe('white metal', () => {
       let worstFast = 0;
       for (const [k, t] of px.truth.entries()) worstTruth = Math.max(worstTruth, Math.abs(t - reference[k]!));
       for (const [k, f] of px.fast.entries()) worstFast = Math.max(worstFast, Math.abs(f - reference[k]!));
-      console.log(`r=${s.roughness}: ${px.truth.length} pixels, n.v ${Math.min(...px.NdotV).toFixed(3)}..1, worst |truth - E| ${worstTruth.toExponential(2)}, |fast - E| ${worstFast.toExponential(2)}`);
+      console.log(
+        `r=${s.roughness}: ${px.truth.length} pixels, n.v ${Math.min(...px.NdotV).toFixed(3)}..1, worst |truth - E| ${worstTruth.toExponential(2)}, |fast - E| ${worstFast.toExponential(2)}`,
+      );
       expect(worstTruth, `r=${s.roughness} truth vs directionalAlbedo`).toBeLessThan(UNCOMPENSATED_BAR);
       // The fast path is a 128^2 LUT of the clipped VNDF rule at 256 evaluations per texel:
       // error about 1e-3, measured by npm run bench (tests/gpu/lut.spec.ts holds it to 2e-3), plus
@@ -139,7 +151,14 @@ test.describe('white metal', () => {
     // Row j = roughness j / (N - 1), column i = n.v i / (N - 1), as the TS tables: nodes against
     // the quadrature (the clipped VNDF rule, 256 evaluations per texel: about 1e-3, measured by
     // npm run bench; tests/gpu/lut.spec.ts holds it to 2e-3).
-    for (const [i, j] of [[size - 1, size - 1], [0, size - 1], [size - 1, 0], [64, 32], [10, 100], [127, 13]] as const) {
+    for (const [i, j] of [
+      [size - 1, size - 1],
+      [0, size - 1],
+      [size - 1, 0],
+      [64, 32],
+      [10, 100],
+      [127, 13],
+    ] as const) {
       const { scale, bias } = splitSum(tableNdotV(i, size), tableRoughness(j, size));
       const k = (j * size + i) * 2;
       expect(Math.abs(lut[k]! - scale), `scale at (${i}, ${j})`).toBeLessThan(2e-3);
@@ -176,7 +195,9 @@ test.describe('white metal', () => {
     expect(await page.evaluate(() => window.__dfg.same('schlick-ggx'))).toBe(true);
     expect(await page.evaluate(() => window.__dfg.generations())).toBe(1);
     // Another geometry model: its own LUT (a LUT must match the shader's G), generated once.
-    await page.evaluate(() => { document.querySelector<PbrFurnace>('#furnace')!.geometry = 'smith-height-correlated'; });
+    await page.evaluate(() => {
+      document.querySelector<PbrFurnace>('#furnace')!.geometry = 'smith-height-correlated';
+    });
     const hc = await settled(page);
     expect(await page.evaluate(() => window.__dfg.generations())).toBe(2);
     // Height-correlated Smith at r = 1, n.v = 1 is 1 - ln 2 as well (REFERENCES: every G).
@@ -191,16 +212,23 @@ test('one WebGL context for two furnaces, progressive with the count shown, then
   await page.goto(`${PAGE}?count=2&samples=256&resolution=25`);
   await page.waitForFunction(() => customElements.get('pbr-furnace') !== undefined && document.querySelector('#furnace-1') !== null);
   // While it integrates: the title and the progress line show the running count.
-  const during = await page.evaluate(() => new Promise<{ samples: number; title: string; progress: string }>((resolve) => {
-    const el = document.querySelector<PbrFurnace>('#furnace')!;
-    const poll = () => {
-      const r = el.readout;
-      if (r.samples > 0 && r.samples < r.targetSamples) {
-        resolve({ samples: r.samples, title: el.shadowRoot!.querySelector('.title')!.textContent!, progress: el.shadowRoot!.querySelector('.progress')!.textContent! });
-      } else requestAnimationFrame(poll);
-    };
-    poll();
-  }));
+  const during = await page.evaluate(
+    () =>
+      new Promise<{ samples: number; title: string; progress: string }>((resolve) => {
+        const el = document.querySelector<PbrFurnace>('#furnace')!;
+        const poll = () => {
+          const r = el.readout;
+          if (r.samples > 0 && r.samples < r.targetSamples) {
+            resolve({
+              samples: r.samples,
+              title: el.shadowRoot!.querySelector('.title')!.textContent!,
+              progress: el.shadowRoot!.querySelector('.progress')!.textContent!,
+            });
+          } else requestAnimationFrame(poll);
+        };
+        poll();
+      }),
+  );
   expect(during.title).toContain(`${during.samples} of 256 samples`);
   expect(during.progress).toContain(`${during.samples} of 256 samples per pixel`);
   await settled(page, '#furnace');
@@ -293,7 +321,13 @@ test('bad attributes are clamped or refused with a visible message and a console
   expect(r.geometry).toBe('schlick-ggx');
   const messages = page.locator('#furnace').locator('.messages');
   await expect(messages).toBeVisible();
-  for (const text of ['2 clamped to 1', '"x" is not a number', 'samples="3" is outside [16, 16384]', 'geometry="ggx" is not one of', 'roughnes is not an attribute'])
+  for (const text of [
+    '2 clamped to 1',
+    '"x" is not a number',
+    'samples="3" is outside [16, 16384]',
+    'geometry="ggx" is not one of',
+    'roughnes is not an attribute',
+  ])
     await expect(messages, text).toContainText(text);
   expect(log.warnings.filter((w) => w.startsWith('[pbr]')).length).toBeGreaterThanOrEqual(5);
   // It still renders and converges with what it kept.

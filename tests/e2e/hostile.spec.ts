@@ -19,7 +19,11 @@ test('ids named like Object.prototype: every widget draws, the prototype is unto
   const log = captureConsole(page);
   await openHostile(page);
   // The material, the lobe's 3D view (its polar plot is SVG) and the furnace draw with WebGL.
-  for (const [id, key] of [['__proto__', '__proto__'], ['constructor', 'constructor-3d'], ['toString', 'toString']] as const) {
+  for (const [id, key] of [
+    ['__proto__', '__proto__'],
+    ['constructor', 'constructor-3d'],
+    ['toString', 'toString'],
+  ] as const) {
     await page.locator(byId(id)).scrollIntoViewIfNeeded();
     await waitIdle(page);
     // Read in the page: a JSON copy of the stats would turn "__proto__" back into the prototype.
@@ -27,7 +31,11 @@ test('ids named like Object.prototype: every widget draws, the prototype is unto
     expect(frames, `stats of ${key}`).toBeGreaterThan(0);
   }
   await expectRendered(page, byId('__proto__'));
-  expect(await page.evaluate(() => Object.keys(Object.prototype).concat(Object.getOwnPropertyNames(Object.prototype).filter((k) => ['frames', 'drawCalls', 'pictures'].includes(k))))).toEqual([]);
+  expect(
+    await page.evaluate(() =>
+      Object.keys(Object.prototype).concat(Object.getOwnPropertyNames(Object.prototype).filter((k) => ['frames', 'drawCalls', 'pictures'].includes(k))),
+    ),
+  ).toEqual([]);
   // A widget added afterwards still draws: the renderer survived.
   await page.evaluate(() => {
     const m = document.createElement('pbr-material');
@@ -44,7 +52,22 @@ test('no property setter throws, whatever it is given; what is refused shows on 
   const log = captureConsole(page);
   await openHostile(page);
   const thrown = await page.evaluate(() => {
-    const values: unknown[] = [Symbol('s'), 10n, {}, [], null, undefined, Number.NaN, () => 1, Object.create(null), { toString: () => { throw new Error('no'); } }];
+    const values: unknown[] = [
+      Symbol('s'),
+      10n,
+      {},
+      [],
+      null,
+      undefined,
+      Number.NaN,
+      () => 1,
+      Object.create(null),
+      {
+        toString: () => {
+          throw new Error('no');
+        },
+      },
+    ];
     const out: string[] = [];
     for (const el of document.querySelectorAll('main > *')) {
       if (!el.localName.startsWith('pbr-')) continue;
@@ -63,7 +86,9 @@ test('no property setter throws, whatever it is given; what is refused shows on 
   });
   expect(thrown).toEqual([]);
   // The lobe's view got a Symbol last but one: refused with a visible message, not only a warning.
-  await page.evaluate(() => { (document.getElementById('constructor') as unknown as { view: string }).view = 'sideways'; });
+  await page.evaluate(() => {
+    (document.getElementById('constructor') as unknown as { view: string }).view = 'sideways';
+  });
   await expect(page.locator(byId('constructor')).locator('.messages')).toContainText('view="sideways" is not 2d, 3d or both; showing 2d.');
   expect(log.errors).toEqual([]);
 });

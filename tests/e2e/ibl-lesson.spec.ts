@@ -40,7 +40,7 @@ test('the lesson renders: math, code from the shaders, try-this box, answers, th
   expect(log.errors).toEqual([]);
 });
 
-test('the first widget converges on the page\'s one context; axe finds nothing serious', async ({ page }) => {
+test("the first widget converges on the page's one context; axe finds nothing serious", async ({ page }) => {
   test.setTimeout(200_000);
   await countContexts(page);
   await page.goto(URL);

@@ -17,7 +17,9 @@ const WHITE_METAL = { albedo: '#ffffff', metallic: 1 };
 
 /** Wait until the split-sum image exists (the ground truth may still be converging). */
 async function waitSplitSum(page: Page): Promise<void> {
-  await page.waitForFunction(() => (document.getElementById('ibl') as HTMLElement & { comparisonImages(): unknown }).comparisonImages() !== null, null, { timeout: 120_000 });
+  await page.waitForFunction(() => (document.getElementById('ibl') as HTMLElement & { comparisonImages(): unknown }).comparisonImages() !== null, null, {
+    timeout: 120_000,
+  });
 }
 
 for (const roughness of [0.1, 0.5, 1]) {
@@ -74,31 +76,40 @@ for (const material of [
 ]) {
   test(`single bright texel: the ground truth is the reference BRDF under that light (${material.name})`, async ({ page }) => {
     test.setTimeout(170_000);
-    await openIbl(page, { environment: 'texel', albedo: material.albedo, metallic: material.metallic, roughness: material.roughness, 'ground-truth-samples': 32 });
+    await openIbl(page, {
+      environment: 'texel',
+      albedo: material.albedo,
+      metallic: material.metallic,
+      roughness: material.roughness,
+      'ground-truth-samples': 32,
+    });
     await waitConverged(page);
     const im = await images(page);
     // The reference (src/brdf, float64) evaluated in the page at the same points: f_r(v, l) (n.l) E
     // with l the texel's centre and E = L x Omega of the texel.
-    const expected = await page.evaluate(async ({ material, size }) => {
-      // Vite serves the sources; a string path keeps tsc from resolving them as files.
-      const load = (path: string) => import(/* @vite-ignore */ path);
-      const brdf = (await load('/src/brdf/index.ts')) as typeof import('../../src/brdf/index');
-      const env = (await load('/src/gl/ibl/environments.ts')) as typeof import('../../src/gl/ibl/environments');
-      const scene = (await load('/src/gl/ibl/scene.ts')) as typeof import('../../src/gl/ibl/scene');
-      const color = (await load('/src/color/srgb.ts')) as typeof import('../../src/color/srgb');
-      const l = env.brightTexelDirection();
-      const out: { k: number; rgb: number[] }[] = [];
-      for (let y = 8; y < size; y += 16)
-        for (let x = 8; x < size; x += 16) {
-          const hit = scene.tracePixel('sphere', x, y, size, size);
-          if (!hit) continue;
-          const m = { albedo: color.hexToLinear(material.albedo), metallic: material.metallic, roughness: material.roughness };
-          const f = brdf.evaluateBrdf(m, hit.n, hit.v, l, { geometry: 'smith-height-correlated', multiScatter: true });
-          const cos = Math.max(0, hit.n[0] * l[0] + hit.n[1] * l[1] + hit.n[2] * l[2]);
-          out.push({ k: y * size + x, rgb: [0, 1, 2].map((c) => (f.diffuse[c]! + f.specular[c]!) * cos * env.BRIGHT_TEXEL.irradiance) });
-        }
-      return out;
-    }, { material, size: im.size });
+    const expected = await page.evaluate(
+      async ({ material, size }) => {
+        // Vite serves the sources; a string path keeps tsc from resolving them as files.
+        const load = (path: string) => import(/* @vite-ignore */ path);
+        const brdf = (await load('/src/brdf/index.ts')) as typeof import('../../src/brdf/index');
+        const env = (await load('/src/gl/ibl/environments.ts')) as typeof import('../../src/gl/ibl/environments');
+        const scene = (await load('/src/gl/ibl/scene.ts')) as typeof import('../../src/gl/ibl/scene');
+        const color = (await load('/src/color/srgb.ts')) as typeof import('../../src/color/srgb');
+        const l = env.brightTexelDirection();
+        const out: { k: number; rgb: number[] }[] = [];
+        for (let y = 8; y < size; y += 16)
+          for (let x = 8; x < size; x += 16) {
+            const hit = scene.tracePixel('sphere', x, y, size, size);
+            if (!hit) continue;
+            const m = { albedo: color.hexToLinear(material.albedo), metallic: material.metallic, roughness: material.roughness };
+            const f = brdf.evaluateBrdf(m, hit.n, hit.v, l, { geometry: 'smith-height-correlated', multiScatter: true });
+            const cos = Math.max(0, hit.n[0] * l[0] + hit.n[1] * l[1] + hit.n[2] * l[2]);
+            out.push({ k: y * size + x, rgb: [0, 1, 2].map((c) => (f.diffuse[c]! + f.specular[c]!) * cos * env.BRIGHT_TEXEL.irradiance) });
+          }
+        return out;
+      },
+      { material, size: im.size },
+    );
     let compared = 0;
     for (const { k, rgb } of expected) {
       if (!im.mask[k]) continue;
@@ -128,7 +139,9 @@ for (const setup of [
     await openIbl(page, { ...setup, 'ground-truth-samples': 256 });
     const r = await waitConverged(page);
     const [ours, three] = [r.modes.find((m) => m.name === 'split-sum')!, r.modes.find((m) => m.name === 'three-pmrem')!];
-    console.log(`${setup.environment}: split sum RMSE ${ours.rmse.toPrecision(3)} max ${ours.maxAbsError.toPrecision(3)} in ${ours.precomputeMs.toFixed(0)} ms; three.js RMSE ${three.rmse.toPrecision(3)} max ${three.maxAbsError.toPrecision(3)} in ${three.precomputeMs.toFixed(0)} ms; ${r.pixels} pixels, ground-truth mean ${r.groundTruth.mean.toPrecision(3)}`);
+    console.log(
+      `${setup.environment}: split sum RMSE ${ours.rmse.toPrecision(3)} max ${ours.maxAbsError.toPrecision(3)} in ${ours.precomputeMs.toFixed(0)} ms; three.js RMSE ${three.rmse.toPrecision(3)} max ${three.maxAbsError.toPrecision(3)} in ${three.precomputeMs.toFixed(0)} ms; ${r.pixels} pixels, ground-truth mean ${r.groundTruth.mean.toPrecision(3)}`,
+    );
     expect(r.pixels).toBeGreaterThan(10_000);
     expect(Number.isFinite(ours.rmse) && Number.isFinite(three.rmse)).toBe(true);
     expect(ours.rmse).toBeLessThan(three.rmse);

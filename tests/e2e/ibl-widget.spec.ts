@@ -134,7 +134,10 @@ test('bad input is refused or clamped with a visible message, and the widget sti
   expect(r.params.prefilterSamples).toBe(128);
   expect(Number.isFinite(r.modes[0]!.rmse)).toBe(true);
   expect(log.warnings.some((w) => w.includes('roughness="2"'))).toBe(true);
-  expect(log.warnings.filter((w) => w.includes('enviroment')), 'one warning for the unknown attribute').toHaveLength(1);
+  expect(
+    log.warnings.filter((w) => w.includes('enviroment')),
+    'one warning for the unknown attribute',
+  ).toHaveLength(1);
   expect(log.errors).toEqual([]);
 });
 
@@ -155,6 +158,8 @@ test('accessibility: no serious axe violations; the split line and the LUT work 
   // Sample sliders announce counts, not exponents.
   await expect(page.locator('#ibl').getByRole('slider', { name: 'Prefilter samples' })).toHaveAttribute('aria-valuetext', '128 samples');
   // Every canvas has a text alternative.
-  const unlabeled = await page.evaluate(() => [...document.getElementById('ibl')!.shadowRoot!.querySelectorAll('canvas')].filter((c) => !c.getAttribute('aria-label')).length);
+  const unlabeled = await page.evaluate(
+    () => [...document.getElementById('ibl')!.shadowRoot!.querySelectorAll('canvas')].filter((c) => !c.getAttribute('aria-label')).length,
+  );
   expect(unlabeled).toBe(0);
 });

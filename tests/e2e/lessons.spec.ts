@@ -37,7 +37,10 @@ for (const lesson of lessons) {
     await expect(page.getByRole('heading', { level: 1 })).toHaveText(lesson.title);
     // No other pbr-* tag: a misspelt widget tag would otherwise render nothing, unnoticed.
     const tags = await page.evaluate(() => [...new Set([...document.querySelectorAll('*')].map((el) => el.localName).filter((t) => t.startsWith('pbr-')))]);
-    expect(tags.filter((t) => !(WIDGET_TAGS as readonly string[]).includes(t)), `unknown widget tags in ${lesson.slug}`).toEqual([]);
+    expect(
+      tags.filter((t) => !(WIDGET_TAGS as readonly string[]).includes(t)),
+      `unknown widget tags in ${lesson.slug}`,
+    ).toEqual([]);
     let widgets = 0;
     for (const tag of WIDGET_TAGS) {
       const count = await page.locator(tag).count();

@@ -32,7 +32,13 @@ interface Readout {
   quantity: 'fr-cos' | 'fr';
   scale: 'linear' | 'log';
   axis: [number, number];
-  main: { model: string; peak: { angle: number; value: number }; specularPeak: { angle: number; value: number }; offSpecular: number; directionalAlbedo: number | null };
+  main: {
+    model: string;
+    peak: { angle: number; value: number };
+    specularPeak: { angle: number; value: number };
+    offSpecular: number;
+    directionalAlbedo: number | null;
+  };
   compare: { model: string; peak: { angle: number; value: number } } | null;
   pickedLight: number | null;
   messages: string[];
@@ -317,8 +323,9 @@ test('the comparison picker sets compare and fires change with its name, value a
   await page.locator('#lobe').getByLabel('Compare with').selectOption('fresnel:exact');
   expect(await page.evaluate(() => document.querySelector<PbrLobe>('#lobe')!.compare)).toBe('fresnel:exact');
   expect((await readout(page)).compare?.model).toContain('exact Fresnel');
-  expect(await page.evaluate(() => (window as unknown as { details: unknown[] }).details))
-    .toEqual([{ name: 'compare', value: 'fresnel:exact', source: 'control' }]);
+  expect(await page.evaluate(() => (window as unknown as { details: unknown[] }).details)).toEqual([
+    { name: 'compare', value: 'fresnel:exact', source: 'control' },
+  ]);
 });
 
 test('Blinn-Phong comparison (lesson 2): its highlight peaks at k_s = 1 (white) on a dielectric whatever the roughness', async ({ page }) => {
@@ -353,15 +360,21 @@ test('follow-pick shows the lobe of a picked point', async ({ page }) => {
   const v: Vec3 = [0, Math.cos(35 * DEG), Math.sin(35 * DEG)];
   const l: Vec3 = [Math.sin(50 * DEG), Math.cos(50 * DEG), 0];
   const material: Material = { albedo: [0.9, 0.5, 0.2], metallic: 0.5, roughness: 0.25 };
-  await page.evaluate(({ n, v, l, material }) => {
-    const source = document.createElement('div');
-    source.id = 'fake-material';
-    document.body.append(source);
-    source.dispatchEvent(new CustomEvent('pbr-pick', {
-      bubbles: true, composed: true,
-      detail: { n, v, l, material, model: { geometry: 'smith-separable', fresnel: 'exact', diffuse: 'burley', multiScatter: true } },
-    }));
-  }, { n, v, l, material });
+  await page.evaluate(
+    ({ n, v, l, material }) => {
+      const source = document.createElement('div');
+      source.id = 'fake-material';
+      document.body.append(source);
+      source.dispatchEvent(
+        new CustomEvent('pbr-pick', {
+          bubbles: true,
+          composed: true,
+          detail: { n, v, l, material, model: { geometry: 'smith-separable', fresnel: 'exact', diffuse: 'burley', multiScatter: true } },
+        }),
+      );
+    },
+    { n, v, l, material },
+  );
   const r = await readout(page);
   expect(r.theta).toBeCloseTo(35, 10);
   expect(r.roughness).toBe(0.25);
@@ -378,7 +391,7 @@ test('follow-pick shows the lobe of a picked point', async ({ page }) => {
   await expect(page.locator('#lobe .label-light')).toHaveText('l (picked)');
 });
 
-test('picking a pixel on a <pbr-material> of the page shows that point\'s lobe', async ({ page }) => {
+test("picking a pixel on a <pbr-material> of the page shows that point's lobe", async ({ page }) => {
   await page.goto(PAGE);
   await page.evaluate(async () => {
     const url = '/src/widgets/material/element.ts';

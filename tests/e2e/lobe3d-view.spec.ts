@@ -74,7 +74,9 @@ test('the 3D view renders a coloured surface and describes its state', async ({ 
 test('the peak the 3D view reports is the 2D readout peak (within one 2° grid step)', async ({ page }) => {
   await open(page, 'both');
   for (const theta of [30, 60, 80]) {
-    await page.evaluate((t) => { document.querySelector<PbrLobe>('#lobe')!.theta = t; }, theta);
+    await page.evaluate((t) => {
+      document.querySelector<PbrLobe>('#lobe')!.theta = t;
+    }, theta);
     const s = await state3d(page);
     const peak2d = await page.evaluate(() => document.querySelector<PbrLobe>('#lobe')!.readout.main.peak.angle);
     // The grid steps 90 / (rows - 1) deg in polar angle; the best vertex of a unimodal lobe is
@@ -112,7 +114,9 @@ test('one WebGL context with a <pbr-material>; zero draws idle; redraws only for
   const f0 = await frames3d(page);
   const r0 = (await state3d(page)).rebuilds;
   const h0 = (await canvasPixels(page, '#lobe')).hash;
-  await page.evaluate(() => { document.querySelector<PbrLobe>('#lobe')!.roughness = 0.2; });
+  await page.evaluate(() => {
+    document.querySelector<PbrLobe>('#lobe')!.roughness = 0.2;
+  });
   await waitIdle(page);
   expect(await frames3d(page)).toBe(f0 + 1);
   expect((await state3d(page)).rebuilds).toBe(r0 + 1);

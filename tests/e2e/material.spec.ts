@@ -10,21 +10,34 @@ import { MIN_ROUGHNESS_MEDIUMP } from '../../src/brdf/constants.ts';
 import { canvasPixels, captureConsole, expectRendered, waitIdle } from './helpers';
 
 const deg = Math.PI / 180;
-const lightDir = (azDeg: number, elDeg: number): Vec3 =>
-  [Math.cos(elDeg * deg) * Math.sin(azDeg * deg), Math.sin(elDeg * deg), Math.cos(elDeg * deg) * Math.cos(azDeg * deg)];
+const lightDir = (azDeg: number, elDeg: number): Vec3 => [
+  Math.cos(elDeg * deg) * Math.sin(azDeg * deg),
+  Math.sin(elDeg * deg),
+  Math.cos(elDeg * deg) * Math.cos(azDeg * deg),
+];
 
 /**
  * The TS reference, called in the page on the module Vite serves (src/brdf imports JSON data,
  * which Node's ESM loader would need an import attribute for): an independent call at the
  * inputs the widget reports, not the widget's own numbers.
  */
-async function reference(page: Page, m: { albedoHex: string; metallic: number; roughness: number }, n: Vec3, v: Vec3, l: Vec3, model: Model): Promise<BrdfTerms | null> {
-  return page.evaluate(async ([m, n, v, l, model]) => {
-    const brdf = await import('/src/brdf/index.ts' as string) as typeof import('../../src/brdf/index.ts');
-    const color = await import('/src/color/srgb.ts' as string) as typeof import('../../src/color/srgb.ts');
-    const material: Material = { albedo: color.hexToLinear(m.albedoHex), metallic: m.metallic, roughness: m.roughness };
-    return JSON.parse(JSON.stringify(brdf.evaluateTerms(material, n, v, l, model)));
-  }, [m, n, v, l, model] as const);
+async function reference(
+  page: Page,
+  m: { albedoHex: string; metallic: number; roughness: number },
+  n: Vec3,
+  v: Vec3,
+  l: Vec3,
+  model: Model,
+): Promise<BrdfTerms | null> {
+  return page.evaluate(
+    async ([m, n, v, l, model]) => {
+      const brdf = (await import('/src/brdf/index.ts' as string)) as typeof import('../../src/brdf/index.ts');
+      const color = (await import('/src/color/srgb.ts' as string)) as typeof import('../../src/color/srgb.ts');
+      const material: Material = { albedo: color.hexToLinear(m.albedoHex), metallic: m.metallic, roughness: m.roughness };
+      return JSON.parse(JSON.stringify(brdf.evaluateTerms(material, n, v, l, model)));
+    },
+    [m, n, v, l, model] as const,
+  );
 }
 
 async function readout(page: Page, sel: string) {
@@ -54,7 +67,9 @@ test.describe('equation links', () => {
     await expect(page.locator('#sample-a').getByText('Showing D')).toHaveCount(0);
     await waitIdle(page);
     expect((await canvasPixels(page, '#sample-a')).hash).toBe(full.hash);
-    await page.evaluate(() => { document.querySelector<PbrMaterial>('#sample-a')!.view = 'D'; });
+    await page.evaluate(() => {
+      document.querySelector<PbrMaterial>('#sample-a')!.view = 'D';
+    });
     await waitIdle(page);
     expect((await canvasPixels(page, '#sample-a')).hash).toBe(hovered.hash);
     expect(log.errors).toEqual([]);
@@ -89,9 +104,12 @@ test.describe('pixel picking', () => {
   test('a click at the centre reads n = v = +z and the TS reference terms there', async ({ page }) => {
     await page.goto('/tests/e2e/fixtures/two.html');
     await waitIdle(page);
-    const picked = page.evaluate(() => new Promise<unknown>((resolve) => {
-      document.addEventListener('pbr-pick', (e) => resolve(JSON.parse(JSON.stringify((e as CustomEvent).detail))), { once: true });
-    }));
+    const picked = page.evaluate(
+      () =>
+        new Promise<unknown>((resolve) => {
+          document.addEventListener('pbr-pick', (e) => resolve(JSON.parse(JSON.stringify((e as CustomEvent).detail))), { once: true });
+        }),
+    );
     const canvas = page.locator('#a canvas');
     const box = (await canvas.boundingBox())!;
     await canvas.click({ position: { x: box.width / 2, y: box.height / 2 } });
@@ -105,7 +123,10 @@ test.describe('pixel picking', () => {
     // centre pixel sees the point (0, 0, 1) with n = v = +z. One CSS pixel spans about
     // 1 / (0.85 * 150) = 0.008 of the radius (a 300 px canvas, sphere at 85% of the view), so
     // the click rounding can move n by up to ~0.01: tolerance 0.02.
-    for (const [got, want] of [[pick.n, [0, 0, 1]], [pick.v, [0, 0, 1]]] as const) {
+    for (const [got, want] of [
+      [pick.n, [0, 0, 1]],
+      [pick.v, [0, 0, 1]],
+    ] as const) {
       for (let i = 0; i < 3; i++) expect(Math.abs(got[i] - want[i]!)).toBeLessThan(0.02);
     }
     // The key light of the fixture: azimuth 40, elevation 35 degrees (the schema defaults).
@@ -116,7 +137,14 @@ test.describe('pixel picking', () => {
     // the same inputs gives the same bits, so the only tolerance is for the JSON round trip
     // (exact for doubles); 1e-15 relative leaves room for nothing but rounding.
     const model = { geometry: r.params.geometry, fresnel: r.params.fresnel, diffuse: r.params.diffuse, multiScatter: r.params.multiScatter };
-    const ref = (await reference(page, { albedoHex: r.params.albedo, metallic: r.params.metallic, roughness: r.params.roughness }, pick.n, pick.v, pick.l, model))!;
+    const ref = (await reference(
+      page,
+      { albedoHex: r.params.albedo, metallic: r.params.metallic, roughness: r.params.roughness },
+      pick.n,
+      pick.v,
+      pick.l,
+      model,
+    ))!;
     expect(ref).not.toBeNull();
     const close = (a: number, b: number) => expect(Math.abs(a - b)).toBeLessThanOrEqual(1e-15 * Math.max(1, Math.abs(b)));
     for (const k of ['D', 'G', 'V', 'NdotL', 'NdotV', 'NdotH', 'VdotH', 'alpha'] as const) close(pick.terms[k], ref[k]);
@@ -158,7 +186,9 @@ test.describe('pixel picking', () => {
     await waitIdle(page);
     await page.locator('#a canvas').click({ position: { x: 120, y: 110 } });
     const first = (await readout(page, '#a')).pick;
-    await page.evaluate(() => { document.querySelector<PbrMaterial>('#a')!.roughness = 0.9; });
+    await page.evaluate(() => {
+      document.querySelector<PbrMaterial>('#a')!.roughness = 0.9;
+    });
     const second = (await readout(page, '#a')).pick;
     expect(second.n).toEqual(first.n);
     const ref = (await reference(page, { albedoHex: '#c4704a', metallic: 0, roughness: 0.9 }, second.n, second.v, second.l, {}))!;
@@ -183,10 +213,13 @@ test.describe('pixel picking', () => {
     const bp = (await readout(page, '#a')).pick;
     expect(bp.shading).toBe('blinn-phong');
     // The lobes are the reference's legacy model at the picked inputs, not Cook-Torrance's terms.
-    const ref = await page.evaluate(async ([n, v, l]) => {
-      const brdf = await import('/src/brdf/index.ts' as string) as typeof import('../../src/brdf/index.ts');
-      return brdf.evaluateBlinnPhong({ albedo: [1, 1, 1], metallic: 0, roughness: 0.6 }, n, v, l);
-    }, [bp.n, bp.v, bp.l] as const);
+    const ref = await page.evaluate(
+      async ([n, v, l]) => {
+        const brdf = (await import('/src/brdf/index.ts' as string)) as typeof import('../../src/brdf/index.ts');
+        return brdf.evaluateBlinnPhong({ albedo: [1, 1, 1], metallic: 0, roughness: 0.6 }, n, v, l);
+      },
+      [bp.n, bp.v, bp.l] as const,
+    );
     for (let i = 0; i < 3; i++) expect(bp.lobes.specular[i]).toBeCloseTo(ref.specular[i]!, 12);
     // Energy: the white Cook-Torrance dielectric keeps R(v) <= 1 (Lambert's 1 less what the
     // specular takes, plus the specular); unnormalised Blinn-Phong adds a highlight of weight 1
@@ -223,7 +256,10 @@ test.describe('bad input', () => {
     const p = (await readout(page, '#bad')).params;
     expect([p.roughness, p.metallic, p.geometry]).toEqual([0.4, 1, 'schlick-ggx']);
     for (const w of ['roughness="abc"', 'metallic="7"', 'geometry="bogus"', 'debug-view']) {
-      expect(log.warnings.some((m) => m.includes(w)), `console.warn for ${w}`).toBe(true);
+      expect(
+        log.warnings.some((m) => m.includes(w)),
+        `console.warn for ${w}`,
+      ).toBe(true);
     }
     expect(log.errors).toEqual([]);
     await expectRendered(page, '#bad');
@@ -235,11 +271,15 @@ test.describe('bad input', () => {
     const log = captureConsole(page);
     await page.goto('/tests/e2e/fixtures/two.html');
     await waitIdle(page);
-    const set = (name: string, value: unknown) => page.evaluate(([n, v]) => {
-      const w = document.querySelector('pbr-material#a') as unknown as Record<string, unknown>;
-      w[n as string] = v;
-      return w[n as string];
-    }, [name, value] as const);
+    const set = (name: string, value: unknown) =>
+      page.evaluate(
+        ([n, v]) => {
+          const w = document.querySelector('pbr-material#a') as unknown as Record<string, unknown>;
+          w[n as string] = v;
+          return w[n as string];
+        },
+        [name, value] as const,
+      );
     expect(await set('roughness', Number.NaN)).toBe(0.4);
     expect(await set('roughness', -3)).toBe(0);
     expect(await set('fresnel', 'fancy')).toBe('schlick');
@@ -277,7 +317,9 @@ test.describe('controls and events', () => {
       { name: 'cameraElevation', value: -5, source: 'keyboard' },
     ]);
     // The text alternative follows the state.
-    await page.evaluate(() => { document.querySelector<PbrMaterial>('#a')!.metallic = 1; });
+    await page.evaluate(() => {
+      document.querySelector<PbrMaterial>('#a')!.metallic = 1;
+    });
     await expect(canvas).toHaveAttribute('aria-label', /metallic 1\.00/);
   });
 

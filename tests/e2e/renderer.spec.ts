@@ -44,7 +44,9 @@ for (const [how, hide] of [
     await page.goto('/tests/e2e/fixtures/two.html');
     const before = await waitIdle(page);
     const style = await page.addStyleTag({ content: hide });
-    await page.evaluate(() => { document.querySelector<PbrMaterial>('#a')!.roughness = 0.7; });
+    await page.evaluate(() => {
+      document.querySelector<PbrMaterial>('#a')!.roughness = 0.7;
+    });
     const hidden = await waitIdle(page);
     await page.waitForTimeout(600); // two of the renderer's looks at hidden widgets
     expect((await stats(page)).perWidget['a']!.frames, 'no draw while hidden').toBe(before.perWidget['a']!.frames);
@@ -77,7 +79,9 @@ test('25 compact widgets share one WebGL context and all render', async ({ page 
   expect(hashes.size).toBe(25);
   expect(log.errors).toEqual([]);
   // What src/gl/core/renderer.ts weighs its per-widget canvases by: the render against the copy.
-  console.log(`25 widgets: ${s.frames} frames (time-sliced); per widget, draw ${(s.drawMs / 25).toFixed(1)} ms, drawImage incl. GPU wait ${(s.blitMs / 25).toFixed(1)} ms`);
+  console.log(
+    `25 widgets: ${s.frames} frames (time-sliced); per widget, draw ${(s.drawMs / 25).toFixed(1)} ms, drawImage incl. GPU wait ${(s.blitMs / 25).toFixed(1)} ms`,
+  );
 });
 
 test('a widget out of view is not drawn until it scrolls in', async ({ page }) => {
@@ -114,7 +118,9 @@ test.describe('device pixel ratio 2', () => {
 test('a resized widget gets a new backing store and is redrawn', async ({ page }) => {
   await page.goto('/tests/e2e/fixtures/far.html');
   const before = await waitIdle(page);
-  await page.evaluate(() => { (document.querySelector('#near') as HTMLElement).style.width = '120px'; });
+  await page.evaluate(() => {
+    (document.querySelector('#near') as HTMLElement).style.width = '120px';
+  });
   await expect.poll(() => page.evaluate(() => document.querySelector('#near')!.shadowRoot!.querySelector('canvas')!.width)).toBe(120);
   const after = await waitIdle(page);
   expect(after.perWidget['near']!.frames).toBe(before.perWidget['near']!.frames + 1);
@@ -126,28 +132,31 @@ test('a resize never shows a blank frame: the canvas keeps its picture until the
   await waitIdle(page);
   // Sample the canvas in every animation frame while the widget grows 10 px a frame, and at
   // each ResizeObserver delivery (the renderer's observer was made first, so it has run).
-  const lit = await page.evaluate(() => new Promise<number[]>((resolve) => {
-    const host = document.querySelector('#near') as HTMLElement;
-    const canvas = host.shadowRoot!.querySelector('canvas')!;
-    const ctx = canvas.getContext('2d')!;
-    const litFraction = () => {
-      const { data } = ctx.getImageData(0, 0, canvas.width, canvas.height);
-      let lit = 0;
-      for (let i = 0; i < data.length; i += 4) if (data[i]! + data[i + 1]! + data[i + 2]! > 3 * 0x30) lit++;
-      return lit / (data.length / 4);
-    };
-    const samples: number[] = [];
-    new ResizeObserver(() => samples.push(litFraction())).observe(canvas);
-    let width = 160;
-    const step = () => {
-      samples.push(litFraction());
-      width += 10;
-      host.style.width = `${width}px`;
-      if (width < 260) requestAnimationFrame(step);
-      else setTimeout(() => resolve(samples), 200);
-    };
-    requestAnimationFrame(step);
-  }));
+  const lit = await page.evaluate(
+    () =>
+      new Promise<number[]>((resolve) => {
+        const host = document.querySelector('#near') as HTMLElement;
+        const canvas = host.shadowRoot!.querySelector('canvas')!;
+        const ctx = canvas.getContext('2d')!;
+        const litFraction = () => {
+          const { data } = ctx.getImageData(0, 0, canvas.width, canvas.height);
+          let lit = 0;
+          for (let i = 0; i < data.length; i += 4) if (data[i]! + data[i + 1]! + data[i + 2]! > 3 * 0x30) lit++;
+          return lit / (data.length / 4);
+        };
+        const samples: number[] = [];
+        new ResizeObserver(() => samples.push(litFraction())).observe(canvas);
+        let width = 160;
+        const step = () => {
+          samples.push(litFraction());
+          width += 10;
+          host.style.width = `${width}px`;
+          if (width < 260) requestAnimationFrame(step);
+          else setTimeout(() => resolve(samples), 200);
+        };
+        requestAnimationFrame(step);
+      }),
+  );
   // A cleared canvas is 0% lit; the sphere lights about half of it (the 25% bar of expectRendered).
   expect(Math.min(...lit), lit.map((x) => x.toFixed(2)).join(' ')).toBeGreaterThan(0.1);
 });
@@ -157,7 +166,9 @@ test('a lost WebGL context is restored without a reload and every widget redrawn
   const log = captureConsole(page);
   await page.goto('/tests/e2e/fixtures/two.html');
   const before = await waitIdle(page);
-  await page.evaluate(() => { (window as unknown as { __sameDocument: boolean }).__sameDocument = true; });
+  await page.evaluate(() => {
+    (window as unknown as { __sameDocument: boolean }).__sameDocument = true;
+  });
   await page.evaluate(() => {
     const gl = window.__pbrRenderer!.renderer.getContext();
     (window as unknown as { __lose: WEBGL_lose_context }).__lose = gl.getExtension('WEBGL_lose_context')!;
@@ -167,7 +178,9 @@ test('a lost WebGL context is restored without a reload and every widget redrawn
   // Every widget says so while it waits.
   for (const id of ['#a', '#b']) await expect(page.locator(id).locator('.messages')).toContainText('The graphics context was lost; restoring');
   // A change while the context is lost must not throw and must show after the restore.
-  await page.evaluate(() => { document.querySelector<PbrMaterial>('#a')!.roughness = 0.8; });
+  await page.evaluate(() => {
+    document.querySelector<PbrMaterial>('#a')!.roughness = 0.8;
+  });
   await page.evaluate(() => (window as unknown as { __lose: WEBGL_lose_context }).__lose.restoreContext());
   await expect.poll(async () => (await stats(page)).contextRestores).toBe(1);
   const after = await waitIdle(page);
@@ -199,7 +212,10 @@ test('a context that never comes back: after a wait every widget offers a retry,
   await expectRendered(page, '#a');
   await expectRendered(page, '#b');
   expect(after.contexts, 'a new context').toBe(2);
-  expect(log.warnings.filter((w) => w.includes('WebGL context')), 'one warning for the page per state').toHaveLength(2);
+  expect(
+    log.warnings.filter((w) => w.includes('WebGL context')),
+    'one warning for the page per state',
+  ).toHaveLength(2);
   expect(log.errors).toEqual([]);
 });
 

@@ -137,7 +137,9 @@ test.describe('vite build', () => {
     mkdirSync(dir, { recursive: true });
     writeFileSync(path.join(dir, '01-broken.md'), '---\ntitle: Broken\norder: 1\nsummary: s.\n---\n\nText.\n\n<<< shaders/does-not-exist.glsl\n');
     const run = build({
-      root: ROOT, configFile: false, logLevel: 'silent',
+      root: ROOT,
+      configFile: false,
+      logLevel: 'silent',
       plugins: [lessonsPlugin({ dir: rel })],
       build: { outDir: testInfo.outputPath('dist-broken'), emptyOutDir: true },
     });

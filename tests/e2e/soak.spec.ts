@@ -72,17 +72,20 @@ async function snapshot(page: Page): Promise<Snapshot> {
 
 /** Mount one of each widget, use each a little, wait until each has drawn, and remove them all (unless `keep`). */
 async function cycle(page: Page, k: number, keep = false): Promise<void> {
-  await page.evaluate(([i, only]) => {
-    const stage = document.querySelector('#stage')!;
-    const all = [
-      `<pbr-material roughness="0.${(i % 9) + 1}" style="width: 420px"></pbr-material>`,
-      '<pbr-lobe view="both"></pbr-lobe>',
-      '<pbr-energy></pbr-energy>',
-      '<pbr-furnace samples="16" resolution="25"></pbr-furnace>',
-      '<pbr-ibl ground-truth-samples="16" environment="studio"></pbr-ibl>',
-    ];
-    stage.innerHTML = all.filter((html) => !only || html.startsWith(`<${only}`)).join('');
-  }, [k, ONLY] as const);
+  await page.evaluate(
+    ([i, only]) => {
+      const stage = document.querySelector('#stage')!;
+      const all = [
+        `<pbr-material roughness="0.${(i % 9) + 1}" style="width: 420px"></pbr-material>`,
+        '<pbr-lobe view="both"></pbr-lobe>',
+        '<pbr-energy></pbr-energy>',
+        '<pbr-furnace samples="16" resolution="25"></pbr-furnace>',
+        '<pbr-ibl ground-truth-samples="16" environment="studio"></pbr-ibl>',
+      ];
+      stage.innerHTML = all.filter((html) => !only || html.startsWith(`<${only}`)).join('');
+    },
+    [k, ONLY] as const,
+  );
   await waitIdle(page);
   await page.evaluate(() => {
     const furnace = document.querySelector('pbr-furnace') as unknown as { ready: Promise<void> } | null;
@@ -90,7 +93,11 @@ async function cycle(page: Page, k: number, keep = false): Promise<void> {
     return Promise.all([furnace?.ready, ibl?.whenConverged()]);
   });
   // Each widget drew (the split-sum image stands for <pbr-ibl>'s views).
-  const drawn = await page.evaluate(() => Object.entries(window.__pbrRenderer!.stats.perWidget).filter(([k, w]) => !k.includes('/') || k.endsWith('/split-sum') ? w.frames === 0 : false).map(([k]) => k));
+  const drawn = await page.evaluate(() =>
+    Object.entries(window.__pbrRenderer!.stats.perWidget)
+      .filter(([k, w]) => (!k.includes('/') || k.endsWith('/split-sum') ? w.frames === 0 : false))
+      .map(([k]) => k),
+  );
   expect(drawn, 'widgets that never drew').toEqual([]);
   // Interactions: a slider, a property, the pointer over the picture.
   await page.evaluate(() => {
@@ -108,7 +115,9 @@ async function cycle(page: Page, k: number, keep = false): Promise<void> {
 }
 
 async function clear(page: Page): Promise<void> {
-  await page.evaluate(() => { document.querySelector('#stage')!.replaceChildren(); });
+  await page.evaluate(() => {
+    document.querySelector('#stage')!.replaceChildren();
+  });
 }
 
 test(`mount and unmount every widget ${CYCLES} times: GL objects, renderer bookkeeping, the shared canvas and the heap come back`, async ({ page }) => {
@@ -136,8 +145,10 @@ test(`mount and unmount every widget ${CYCLES} times: GL objects, renderer bookk
   await page.waitForTimeout(RELEASED_AFTER_MS);
   const after = await snapshot(page);
   const perCycle = (after.heapBytes - baseline.heapBytes) / CYCLES;
-  console.log(`after 2 cycles: ${JSON.stringify(baseline)}\nafter ${CYCLES + 2}: ${JSON.stringify(after)}\n` +
-    `heap: a mounted set ${(setBytes / 1024).toFixed(0)} kB, growth per cycle ${(perCycle / 1024).toFixed(0)} kB`);
+  console.log(
+    `after 2 cycles: ${JSON.stringify(baseline)}\nafter ${CYCLES + 2}: ${JSON.stringify(after)}\n` +
+      `heap: a mounted set ${(setBytes / 1024).toFixed(0)} kB, growth per cycle ${(perCycle / 1024).toFixed(0)} kB`,
+  );
   // Exactly: every object a widget made is deleted when it is released.
   expect(after.gl).toEqual(baseline.gl);
   expect(after.widgetsInStats).toBe(0);

@@ -50,7 +50,10 @@ describe('glslangValidator: every shader variant compiles as GLSL ES 3.00', () =
     for (const geometry of GEOMETRY_MODELS)
       for (const strategy of DFG_LUT_STRATEGIES)
         for (const dominantDirection of [true, false])
-          shaders.push({ label: `dfgLut.frag ${geometry} ${strategy}${dominantDirection ? '' : ' (no direction)'}`, built: buildDfgLutShaders({ size: 32, samples: 256, strategy, geometry, dominantDirection }).fragment });
+          shaders.push({
+            label: `dfgLut.frag ${geometry} ${strategy}${dominantDirection ? '' : ' (no direction)'}`,
+            built: buildDfgLutShaders({ size: 32, samples: 256, strategy, geometry, dominantDirection }).fragment,
+          });
     const failures = compileAll(shaders);
     expect(failures.size, report(failures)).toBe(0);
   });
@@ -66,13 +69,24 @@ describe('glslangValidator: errors come back as the original file and line', () 
   it('an undeclared identifier on line 3 of an included file is reported there, and only that shader fails in a batch', () => {
     const good = buildShader('lib/ok.glsl', { stage: 'fragment', files: { ...files, 'lib/ok.glsl': 'out highp vec4 c;\nvoid main() { c = vec4(1.0); }' } });
     const bad = buildShader('entry.frag', { stage: 'fragment', files });
-    const failures = compileAll([{ label: 'good 1', built: good }, { label: 'entry', built: bad }, { label: 'good 2', built: good }], files);
+    const failures = compileAll(
+      [
+        { label: 'good 1', built: good },
+        { label: 'entry', built: bad },
+        { label: 'good 2', built: good },
+      ],
+      files,
+    );
     expect([...failures.keys()]).toEqual(['entry']);
     expect(failures.get('entry')).toMatch(/ERROR: shaders\/lib\/bad\.glsl:3: 'undeclaredThing' : undeclared identifier/);
   });
 
   it('an error in the entry after an include keeps the entry numbering', () => {
-    const broken = { ...files, 'lib/bad.glsl': 'float bad() { return 2.0; }', 'entry.frag': files['entry.frag']!.replace('vec4(ok() + bad())', 'vec4(ok() + bad() + nope)') };
+    const broken = {
+      ...files,
+      'lib/bad.glsl': 'float bad() { return 2.0; }',
+      'entry.frag': files['entry.frag']!.replace('vec4(ok() + bad())', 'vec4(ok() + bad() + nope)'),
+    };
     const failures = compileAll([{ label: 'entry', built: buildShader('entry.frag', { stage: 'fragment', files: broken }) }], broken);
     expect(failures.get('entry')).toMatch(/ERROR: shaders\/entry\.frag:4: 'nope' : undeclared identifier/);
   });

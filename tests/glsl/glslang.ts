@@ -57,7 +57,8 @@ export function compileAll(shaders: readonly Checked[], files: ShaderFileSet = S
         if (/ERROR:/.test(log)) failures.set(s.label, translateShaderLog(log, files));
       });
       // A non-zero exit must be explained by an error of this batch, not of an earlier one.
-      if (run.status !== 0 && failures.size === failedBefore) throw new Error(`glslangValidator exited ${run.status} without a parsable error:\n${run.stdout}${run.stderr}`);
+      if (run.status !== 0 && failures.size === failedBefore)
+        throw new Error(`glslangValidator exited ${run.status} without a parsable error:\n${run.stdout}${run.stderr}`);
     }
   } finally {
     rmSync(workDir, { recursive: true, force: true });

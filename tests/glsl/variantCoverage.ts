@@ -29,8 +29,7 @@ export function pairwiseRows(sizes: readonly number[]): number[][] {
   const key = (i: number, a: number, j: number, b: number) => `${i}:${a}|${j}:${b}`;
   const uncovered = new Set<string>();
   for (let i = 0; i < sizes.length; i++)
-    for (let j = i + 1; j < sizes.length; j++)
-      for (let a = 0; a < sizes[i]!; a++) for (let b = 0; b < sizes[j]!; b++) uncovered.add(key(i, a, j, b));
+    for (let j = i + 1; j < sizes.length; j++) for (let a = 0; a < sizes[i]!; a++) for (let b = 0; b < sizes[j]!; b++) uncovered.add(key(i, a, j, b));
   const rows: number[][] = [];
   while (uncovered.size > 0) {
     const [first] = uncovered;

@@ -106,7 +106,11 @@ export function generateInputs(seed: number, count: number): LabelledInput[] {
         push('generic', material(rng, rng.next()), directions(rng, [0.02, 1], [0.02, 1]));
         break;
       case 1: // one or both directions grazing
-        push('grazing', material(rng, rng.next()), rng.next() < 0.5 ? directions(rng, [MIN_PARITY_COSINE, 0.05], [0.02, 1]) : directions(rng, [MIN_PARITY_COSINE, 0.05], [MIN_PARITY_COSINE, 0.05]));
+        push(
+          'grazing',
+          material(rng, rng.next()),
+          rng.next() < 0.5 ? directions(rng, [MIN_PARITY_COSINE, 0.05], [0.02, 1]) : directions(rng, [MIN_PARITY_COSINE, 0.05], [MIN_PARITY_COSINE, 0.05]),
+        );
         break;
       case 2: {
         // low roughness with h a fraction of a degree from n: where 1 - (n.h)^2 cancels in fp32

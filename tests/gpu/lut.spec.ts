@@ -73,7 +73,11 @@ function errors(gpu: readonly number[], ref: ArrayLike<number>, firstColumn = 0)
     sum += e;
   }
   const texel = Math.floor(at / 2);
-  return { max, mean: sum / gpu.length, where: `n.v=${tableNdotV(texel % SIZE, SIZE).toFixed(3)} r=${tableRoughness(Math.floor(texel / SIZE), SIZE).toFixed(3)} ${at % 2 ? 'bias' : 'scale'}` };
+  return {
+    max,
+    mean: sum / gpu.length,
+    where: `n.v=${tableNdotV(texel % SIZE, SIZE).toFixed(3)} r=${tableRoughness(Math.floor(texel / SIZE), SIZE).toFixed(3)} ${at % 2 ? 'bias' : 'scale'}`,
+  };
 }
 
 async function monteCarloTable(geometry: GeometryModel, strategy: DfgLutStrategy, samples: number): Promise<number[]> {
@@ -101,7 +105,9 @@ for (const geometry of GEOMETRY_MODELS)
         expect(result.data.every(Number.isFinite), 'every texel finite').toBe(true);
         const e = errors(result.data, exact);
         maxError[`${strategy}/${samples}`] = e.max;
-        console.log(`${geometry} ${strategy} ${String(samples).padStart(4)} spp: max ${e.max.toExponential(2)} (${e.where}), mean ${e.mean.toExponential(2)}, ${result.ms.toFixed(0)} ms`);
+        console.log(
+          `${geometry} ${strategy} ${String(samples).padStart(4)} spp: max ${e.max.toExponential(2)} (${e.where}), mean ${e.mean.toExponential(2)}, ${result.ms.toFixed(0)} ms`,
+        );
       }
     expect(maxError[`vndf-clipped/${MAX_ERROR_AT}`]!).toBeLessThanOrEqual(MAX_ERROR);
     // More evaluations, smaller error, for both VNDF estimators (demand a strict decrease).
@@ -131,7 +137,7 @@ for (const strategy of DFG_LUT_STRATEGIES)
     }
   });
 
-test('the LUT\'s third channel, the fitted dominant-direction mix, matches its TS twin', async () => {
+test("the LUT's third channel, the fitted dominant-direction mix, matches its TS twin", async () => {
   for (const geometry of GEOMETRY_MODELS) {
     const result = await lut(geometry, 'vndf-clipped', 256);
     const twin = await page().evaluate((o) => window.brdfProbe.referenceDominantDirection(o), { size: SIZE, geometry });
@@ -147,7 +153,9 @@ test('the LUT\'s third channel, the fitted dominant-direction mix, matches its T
       if (loss > worst.loss) worst = { loss, dt: result.direction[k]! - twin[k]!, where: `n.v=${mu.toFixed(3)} r=${r.toFixed(3)}` };
       filamentWorst = Math.max(filamentWorst, (best - kernelCorrelation(mu, alpha, alpha * alpha, lobe)) / best);
     }
-    console.log(`dominant direction ${geometry}: worst relative loss of correlation ${worst.loss.toExponential(2)} (t off by ${worst.dt.toFixed(4)}) at ${worst.where}; Filament's alpha^2 loses up to ${filamentWorst.toExponential(2)}`);
+    console.log(
+      `dominant direction ${geometry}: worst relative loss of correlation ${worst.loss.toExponential(2)} (t off by ${worst.dt.toFixed(4)}) at ${worst.where}; Filament's alpha^2 loses up to ${filamentWorst.toExponential(2)}`,
+    );
     expect(result.direction.every((t) => t >= 0 && t <= 1)).toBe(true);
     expect(worst.loss).toBeLessThanOrEqual(DIRECTION_TWIN_MAX_LOSS);
     expect(filamentWorst).toBeGreaterThan(10 * DIRECTION_TWIN_MAX_LOSS);

@@ -66,7 +66,11 @@ async function render(variant: PartialVariant, uniforms = {}) {
 for (const [name, variant, uniforms] of CASES)
   test(`golden: ${name}`, async () => {
     await render(variant, uniforms);
-    await expect(page.locator('#view')).toHaveScreenshot(`${name}.png`, { threshold: THRESHOLD, maxDiffPixelRatio: MAX_DIFF_PIXEL_RATIO, animations: 'disabled' });
+    await expect(page.locator('#view')).toHaveScreenshot(`${name}.png`, {
+      threshold: THRESHOLD,
+      maxDiffPixelRatio: MAX_DIFF_PIXEL_RATIO,
+      animations: 'disabled',
+    });
   });
 
 function lumaDiffCount(a: Uint8Array, b: Uint8Array): number {
@@ -99,7 +103,10 @@ test('distinguishable: each golden differs from the default variant by more than
 test('sliders never compile: uniform changes reuse the program', async () => {
   const first = await render({ geometry: 'smith-height-correlated' });
   for (const roughness of [0.1, 0.7, 1]) {
-    const after = await render({ geometry: 'smith-height-correlated' }, { roughness, metallic: roughness, albedo: [roughness, 0.5, 0.2], exposure: roughness, toneMapping: 'reinhard' });
+    const after = await render(
+      { geometry: 'smith-height-correlated' },
+      { roughness, metallic: roughness, albedo: [roughness, 0.5, 0.2], exposure: roughness, toneMapping: 'reinhard' },
+    );
     expect(after.cached).toBe(first.cached);
     expect(after.programs).toBe(first.programs);
   }
@@ -117,7 +124,10 @@ test('baked lighting ignores the light direction; a normal map follows it', asyn
   const rgb = (x: number, y: number, z: number): [number, number, number] => [x, y, z];
   const uniforms = (x: number) => ({
     lights: [{ direction: rgb(x, 0, 1), color: rgb(1, 1, 1), intensity: Math.PI }],
-    albedo: rgb(0.6, 0.6, 0.6), metallic: 0, roughness: 0.5, toneMapping: 'none' as const,
+    albedo: rgb(0.6, 0.6, 0.6),
+    metallic: 0,
+    roughness: 0.5,
+    toneMapping: 'none' as const,
   });
   const decode = (c: number) => (c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4); // IEC 61966-2-1
   const green = (px: Uint8Array) => Float64Array.from({ length: px.length / 4 }, (_, k) => decode(px[4 * k + 1]! / 255));
@@ -135,7 +145,9 @@ test('baked lighting ignores the light direction; a normal map follows it', asyn
   };
   const baked = await moved({ mistakeBakedLighting: true });
   const mapped = await moved({ normalMap: 'tangent' });
-  console.log(`pattern change when the light moves left to right (relative): baked lighting ${baked.toFixed(3)}, normal map ${mapped.toFixed(3)}; ${lit.length} pixels`);
+  console.log(
+    `pattern change when the light moves left to right (relative): baked lighting ${baked.toFixed(3)}, normal map ${mapped.toFixed(3)}; ${lit.length} pixels`,
+  );
   expect(lit.length).toBeGreaterThan(5000);
   // 0.1: the baked factor is identical under both lights and only 8-bit rounding separates the two
   // patterns; a pattern that follows the light changes by about as much as it deviates from 1.

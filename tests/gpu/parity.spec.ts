@@ -16,7 +16,6 @@ const PER_MODEL = 2048;
 
 const page = useSerialProbePage();
 
-
 allModels().forEach((model, index) => {
   test(`evaluateBrdf parity: ${modelLabel(model)}`, async () => {
     const inputs = generateInputs(SEED * 100 + index, PER_MODEL); // disjoint streams per model and per seed
@@ -44,7 +43,9 @@ allModels().forEach((model, index) => {
     console.log(`${modelLabel(model)}: worst error / tolerance: ${lobes.summary()}; terms ${terms.summary()}`);
     expect(validMismatch, 'inputs where GPU and TS disagree on whether f_r is defined').toBe(0);
     const worstTerm = terms.worst();
-    expect(worstTerm.ratio, `worst term ${worstTerm.what}: gpu ${worstTerm.gpu} ref ${worstTerm.ref} at ${JSON.stringify(worstTerm.item)}`).toBeLessThanOrEqual(1);
+    expect(worstTerm.ratio, `worst term ${worstTerm.what}: gpu ${worstTerm.gpu} ref ${worstTerm.ref} at ${JSON.stringify(worstTerm.item)}`).toBeLessThanOrEqual(
+      1,
+    );
     const worst = lobes.worst();
     expect(worst.ratio, `worst ${worst.what}: gpu ${worst.gpu} ref ${worst.ref} at ${JSON.stringify(worst.item)}`).toBeLessThanOrEqual(1);
   });

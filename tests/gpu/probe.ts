@@ -18,7 +18,16 @@
  */
 import * as THREE from 'three';
 import type { GeometryModel, Material, Model, SamplingStrategy, Vec3 } from '../../src/brdf/index';
-import { dominantDirectionMix, evaluateBlinnPhong, evaluateTerms, resolveModel, splitSum, splitSumMonteCarlo, tableNdotV, tableRoughness } from '../../src/brdf/index';
+import {
+  dominantDirectionMix,
+  evaluateBlinnPhong,
+  evaluateTerms,
+  resolveModel,
+  splitSum,
+  splitSumMonteCarlo,
+  tableNdotV,
+  tableRoughness,
+} from '../../src/brdf/index';
 import { createEnergyTexture } from '../../src/gl/material/energyTexture';
 import { linkProgram } from '../../src/gl/core/shaderLoader';
 import { installShaderErrorReporting } from '../../src/gl/core/programs';
@@ -241,7 +250,20 @@ function referenceTerms(inputs: readonly ProbeInput[], model: Model = {}): Refer
   return inputs.map(({ material, n, v, l }) => {
     const t = evaluateTerms(material, n, v, l, model);
     if (!t) return { valid: false, diffuse: zero, specular: zero, D: 0, G: 0, V: 0, F: zero, NdotH: 0, NdotV: 0, NdotL: 0, VdotH: 0, F0: zero };
-    return { valid: true, diffuse: t.diffuse, specular: t.specular, D: t.D, G: t.G, V: t.V, F: t.F, NdotH: t.NdotH, NdotV: t.NdotV, NdotL: t.NdotL, VdotH: t.VdotH, F0: t.F0 };
+    return {
+      valid: true,
+      diffuse: t.diffuse,
+      specular: t.specular,
+      D: t.D,
+      G: t.G,
+      V: t.V,
+      F: t.F,
+      NdotH: t.NdotH,
+      NdotV: t.NdotV,
+      NdotL: t.NdotL,
+      VdotH: t.VdotH,
+      F0: t.F0,
+    };
   });
 }
 
@@ -252,7 +274,8 @@ function referenceSplitSum(o: { size: number; geometry: GeometryModel; strategy:
     for (let i = 0; i < o.size; i++) {
       const mu = tableNdotV(i, o.size);
       const r = tableRoughness(j, o.size);
-      const s = o.strategy === 'quadrature' ? splitSum(mu, r, { geometry: o.geometry }) : splitSumMonteCarlo(mu, r, o.samples, o.strategy, { geometry: o.geometry });
+      const s =
+        o.strategy === 'quadrature' ? splitSum(mu, r, { geometry: o.geometry }) : splitSumMonteCarlo(mu, r, o.samples, o.strategy, { geometry: o.geometry });
       out.push(s.scale, s.bias);
     }
   return out;
@@ -271,7 +294,8 @@ const get = (): Probe => (probe ??= new Probe());
 
 const api = {
   evaluate: async (inputs: ProbeInput[], model?: Model, precision?: VariantPrecision) => get().evaluate(inputs, model, precision),
-  evaluateTerms: async (inputs: ProbeInput[], model?: Model, precision?: VariantPrecision, switches?: ProbeSwitches) => get().evaluateTerms(inputs, model, precision, switches),
+  evaluateTerms: async (inputs: ProbeInput[], model?: Model, precision?: VariantPrecision, switches?: ProbeSwitches) =>
+    get().evaluateTerms(inputs, model, precision, switches),
   splitSumLut: async (options: DfgLutOptions) => get().splitSumLut(options),
   compileFailure: async (defines: Record<string, string>, via: 'raw' | 'three') => get().compileFailure(defines, via),
   referenceTerms: async (inputs: ProbeInput[], model?: Model) => referenceTerms(inputs, model),

@@ -10,9 +10,21 @@ import type { MaterialVariant, VariantPrecision } from '../../src/gl/material/va
 import { makeVariant, variantBuildOptions, variantFromModel, variantKey } from '../../src/gl/material/variants';
 
 /** Lesson switches a probe may turn (everything else of the variant is the model's). */
-export type ProbeSwitches = Partial<Pick<MaterialVariant,
-  'shading' | 'termD' | 'termG' | 'termF' | 'termDiffuse' | 'termSpecular'
-  | 'mistakeLinearRoughness' | 'mistakeNoFresnel' | 'mistakeZeroF0' | 'mistakeBakedLighting'>>;
+export type ProbeSwitches = Partial<
+  Pick<
+    MaterialVariant,
+    | 'shading'
+    | 'termD'
+    | 'termG'
+    | 'termF'
+    | 'termDiffuse'
+    | 'termSpecular'
+    | 'mistakeLinearRoughness'
+    | 'mistakeNoFresnel'
+    | 'mistakeZeroF0'
+    | 'mistakeBakedLighting'
+  >
+>;
 
 export interface ProbeProgramSources {
   key: string;

@@ -69,7 +69,14 @@ function grid(): GridInput[] {
           const v = direction(frame, NdotV, 0);
           for (const NdotL of COSINES)
             for (const phi of AZIMUTHS)
-              out.push({ material, n, v, l: direction(frame, NdotL, phi), zero: below(NdotV) || below(NdotL), what: `${tag} n.v=${NdotV} n.l=${NdotL} phi=${phi.toFixed(2)}` });
+              out.push({
+                material,
+                n,
+                v,
+                l: direction(frame, NdotL, phi),
+                zero: below(NdotV) || below(NdotL),
+                what: `${tag} n.v=${NdotV} n.l=${NdotL} phi=${phi.toFixed(2)}`,
+              });
           out.push({ material, n, v, l: v.map((x) => -x) as unknown as Vec3, zero: true, what: `${tag} l=-v n.v=${NdotV}` });
         }
         out.push({ material, n, v: n, l: n, zero: false, what: `${tag} v=l=n` });
@@ -79,7 +86,6 @@ function grid(): GridInput[] {
 }
 
 const page = useSerialProbePage();
-
 
 for (const precision of ['highp', 'mediump'] as const)
   for (const model of allModels())

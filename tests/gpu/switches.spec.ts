@@ -40,7 +40,10 @@ async function run(inputs: ProbeInput[], switches: ProbeSwitches): Promise<Probe
   return page().evaluate(([i, s]) => window.brdfProbe.evaluateTerms(i, {}, 'highp', s), [inputs, switches] as const);
 }
 
-const inputs = () => generateInputs(7100, 1024).filter((x) => x.category !== 'near-peak').map(({ material, n, v, l }) => ({ material, n, v, l }));
+const inputs = () =>
+  generateInputs(7100, 1024)
+    .filter((x) => x.category !== 'near-peak')
+    .map(({ material, n, v, l }) => ({ material, n, v, l }));
 
 for (const [name, switches, expected] of CASES)
   test(name, async () => {

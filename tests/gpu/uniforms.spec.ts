@@ -36,8 +36,15 @@ test('a drifted uniform name is reported, once, in both directions', async ({ pa
 test('the material programs have no drift, whatever the variant', async ({ page }) => {
   const warnings = await open(page);
   const variants = [
-    {}, { multiScatter: true }, { view: 'D' }, { view: 'diffuse' }, { shading: 'blinn-phong' }, { precision: 'mediump' },
-    { mistakeBakedLighting: true }, { normalMap: 'tangent', surface: 'plane' }, { multiScatter: true, termSpecular: false },
+    {},
+    { multiScatter: true },
+    { view: 'D' },
+    { view: 'diffuse' },
+    { shading: 'blinn-phong' },
+    { precision: 'mediump' },
+    { mistakeBakedLighting: true },
+    { normalMap: 'tangent', surface: 'plane' },
+    { multiScatter: true, termSpecular: false },
   ];
   for (const v of variants) {
     const result = await page.evaluate((variant) => window.materialPage.render(variant as never), v);
@@ -52,7 +59,9 @@ test('the IBL and furnace programs have no drift', async ({ page }) => {
   // Every IBL pass of a widget's life: cube, mips, prefilter, irradiance, split sum, ground truth, display.
   await page.goto('/tests/e2e/fixtures/ibl-one.html?environment=furnace&prefilter-samples=4&irradiance-samples=4&ground-truth-samples=4');
   type Readout = { status: string };
-  await page.waitForFunction(() => (document.querySelector('#ibl') as HTMLElement & { readout: Readout } | null)?.readout.status === 'converged', undefined, { timeout: 100_000 });
+  await page.waitForFunction(() => (document.querySelector('#ibl') as (HTMLElement & { readout: Readout }) | null)?.readout.status === 'converged', undefined, {
+    timeout: 100_000,
+  });
   // The furnace's truth, fast path (and its DFG LUT) and display.
   await page.goto('/tests/e2e/pages/furnace.html?samples=16&resolution=9');
   await page.waitForFunction(() => window.__pbrRenderer !== undefined && (window.__pbrRenderer.stats.perWidget.furnace?.frames ?? 0) > 0);

@@ -1,7 +1,14 @@
 import type { Model } from '../models';
 import type { Vec3 } from '../vec3';
 import { dot } from '../vec3';
-import { DOMINANT_DIRECTION_BRACKET, DOMINANT_DIRECTION_MIN_VIEW_ANGLE, DOMINANT_DIRECTION_ORDER, DOMINANT_DIRECTION_SCAN, DOMINANT_DIRECTION_STEPS, TABLE_MIN_NDOTV } from '../constants';
+import {
+  DOMINANT_DIRECTION_BRACKET,
+  DOMINANT_DIRECTION_MIN_VIEW_ANGLE,
+  DOMINANT_DIRECTION_ORDER,
+  DOMINANT_DIRECTION_SCAN,
+  DOMINANT_DIRECTION_STEPS,
+  TABLE_MIN_NDOTV,
+} from '../constants';
 import { D_GGX } from '../D_GGX';
 import { alphaFromRoughness } from '../roughness';
 import { clippedRulePoints } from './splitSum';
@@ -77,7 +84,9 @@ export function kernelCorrelation(mu: number, alpha: number, t: number, lobe: re
   for (const [l, w] of lobe) {
     const dl = dot(d, l);
     if (dl <= 0) continue;
-    const ex = d[0] - l[0], ey = -l[1], ez = d[2] - l[2];
+    const ex = d[0] - l[0],
+      ey = -l[1],
+      ez = d[2] - l[2];
     const sin2 = (ex * ex + ey * ey + ez * ez) / 4;
     c += w * D_GGX(Math.sqrt(1 - sin2), sin2, alpha) * dl;
   }

@@ -18,4 +18,3 @@ export function radicalInverseBase2(i: number): number {
 export function hammersley(i: number, n: number): [number, number] {
   return [i / n, radicalInverseBase2(i)];
 }
-

@@ -66,11 +66,7 @@ export function sampleGGX_VNDF(v: Vec3, u: Sample2, alpha: number): Vec3 {
   const s = 0.5 * (1 + vh[2]);
   const p2 = (1 - s) * Math.sqrt(Math.max(0, 1 - p1 * p1)) + s * r * Math.sin(phi);
   const p3 = Math.sqrt(Math.max(0, 1 - p1 * p1 - p2 * p2));
-  const nh: Vec3 = [
-    p1 * t1[0] + p2 * t2[0] + p3 * vh[0],
-    p1 * t1[1] + p2 * t2[1] + p3 * vh[1],
-    p1 * t1[2] + p2 * t2[2] + p3 * vh[2],
-  ];
+  const nh: Vec3 = [p1 * t1[0] + p2 * t2[0] + p3 * vh[0], p1 * t1[1] + p2 * t2[1] + p3 * vh[1], p1 * t1[2] + p2 * t2[2] + p3 * vh[2]];
   return normalize([alpha * nh[0], alpha * nh[1], Math.max(0, nh[2])]) ?? [0, 0, 1];
 }
 export function pdfGGX_VNDF(v: Vec3, h: Vec3, alpha: number): number {

@@ -83,7 +83,10 @@ function* phiNodes(mu: number): Generator<[number, number]> {
     edges.add(mid - d);
     edges.add(mid + d);
   }
-  yield* panelNodes([...edges].sort((a, b) => a - b), PHI_NODES);
+  yield* panelNodes(
+    [...edges].sort((a, b) => a - b),
+    PHI_NODES,
+  );
 }
 
 function* panelNodes(edges: readonly number[], n: number): Generator<[number, number]> {
@@ -106,13 +109,7 @@ export type SamplingStrategy = 'ndf' | 'vndf' | 'vndf-clipped';
  * visible-normal pdf contains, whatever G the model uses).
  * 'vndf-clipped' is not Monte Carlo: it is splitSumClipped with the same number of evaluations.
  */
-export function splitSumMonteCarlo(
-  NdotV: number,
-  roughness: number,
-  samples: number,
-  strategy: SamplingStrategy,
-  model?: Model,
-): SplitSum {
+export function splitSumMonteCarlo(NdotV: number, roughness: number, samples: number, strategy: SamplingStrategy, model?: Model): SplitSum {
   if (strategy === 'vndf-clipped') return splitSumClipped(NdotV, roughness, samples, model);
   const geometry = resolveModel(model).geometry;
   const G = G_BY_MODEL[geometry];

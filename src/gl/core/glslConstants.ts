@@ -30,7 +30,13 @@ import { TONE_MAPPINGS } from './toneMapping';
 export { glslFloat, glslInt, glslSymbol, glslUint };
 
 /** Constants of src/brdf/constants.ts that GLSL uses as integers (texture sizes, loop bounds). */
-export const INT_CONSTANTS: ReadonlySet<string> = new Set(['ENERGY_LUT_SIZE', 'SPLIT_SUM_HORIZON_STEPS', 'DOMINANT_DIRECTION_ORDER', 'DOMINANT_DIRECTION_SCAN', 'DOMINANT_DIRECTION_STEPS']);
+export const INT_CONSTANTS: ReadonlySet<string> = new Set([
+  'ENERGY_LUT_SIZE',
+  'SPLIT_SUM_HORIZON_STEPS',
+  'DOMINANT_DIRECTION_ORDER',
+  'DOMINANT_DIRECTION_SCAN',
+  'DOMINANT_DIRECTION_STEPS',
+]);
 
 export interface GlslConstantGroup {
   /** The TS module that defines the values (in the generated header and in errors). */

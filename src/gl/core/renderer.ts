@@ -136,8 +136,16 @@ interface ClientState {
 export class PageRenderer {
   readonly stats: RendererStats = {
     // Keyed by element ids, which the page chooses: no prototype, so id="__proto__" is a key.
-    frames: 0, drawCalls: 0, perWidget: Object.create(null) as Record<string, WidgetStats>, contexts: 0, contextLosses: 0, contextRestores: 0,
-    programs: 0, lastFrameMs: 0, drawMs: 0, blitMs: 0,
+    frames: 0,
+    drawCalls: 0,
+    perWidget: Object.create(null) as Record<string, WidgetStats>,
+    contexts: 0,
+    contextLosses: 0,
+    contextRestores: 0,
+    programs: 0,
+    lastFrameMs: 0,
+    drawMs: 0,
+    blitMs: 0,
   };
   private gl: THREE.WebGLRenderer | null = null;
   private glCanvas: HTMLCanvasElement | null = null;
@@ -366,13 +374,17 @@ export class PageRenderer {
   private watchDevicePixelRatio(): void {
     const watch = () => {
       const mq = matchMedia(`(resolution: ${window.devicePixelRatio}dppx)`);
-      mq.addEventListener('change', () => {
-        for (const s of this.states.values()) {
-          this.resize.unobserve(s.client.canvas);
-          this.resize.observe(s.client.canvas);
-        }
-        watch();
-      }, { once: true });
+      mq.addEventListener(
+        'change',
+        () => {
+          for (const s of this.states.values()) {
+            this.resize.unobserve(s.client.canvas);
+            this.resize.observe(s.client.canvas);
+          }
+          watch();
+        },
+        { once: true },
+      );
     };
     watch();
   }

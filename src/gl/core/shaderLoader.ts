@@ -130,7 +130,10 @@ export function buildShader(entry: string, options: BuildOptions): BuiltShader {
       }
       const target = INCLUDE_LINE.exec(text)?.[1];
       if (target === undefined) throw new ShaderBuildError(`${where}: malformed #include (expected #include "path/relative/to/shaders.glsl"): ${text.trim()}`);
-      if (depth > 0) throw new ShaderBuildError(`${where}: #include "${target}" inside #if: includes must be unconditional (each file is emitted once, at its first include)`);
+      if (depth > 0)
+        throw new ShaderBuildError(
+          `${where}: #include "${target}" inside #if: includes must be unconditional (each file is emitted once, at its first include)`,
+        );
       if (!(target in files)) throw new ShaderBuildError(`${where}: unknown include "${target}"`);
       if (stack.includes(target)) throw new ShaderBuildError(`${where}: include cycle ${[...stack, target].map((p) => `shaders/${p}`).join(' -> ')}`);
       if (emitted.includes(target)) {
@@ -164,7 +167,8 @@ function generatedHeader(entry: string, options: BuildOptions): string[] {
   const push = (name: string, value: string, origin: string): void => {
     if (!DEFINE_NAME.test(name)) throw new ShaderBuildError(`${origin}: "${name}" is not a valid macro name`);
     if (/[\n\r]/.test(value)) throw new ShaderBuildError(`${origin}: the value of ${name} spans lines`);
-    if (defines.has(name)) throw new ShaderBuildError(`${origin}: ${name} is already defined by the loader${origins.has(name) ? ` (${origins.get(name)})` : ''}`);
+    if (defines.has(name))
+      throw new ShaderBuildError(`${origin}: ${name} is already defined by the loader${origins.has(name) ? ` (${origins.get(name)})` : ''}`);
     defines.set(name, value);
     origins.set(name, origin);
   };

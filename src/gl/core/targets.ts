@@ -70,7 +70,13 @@ export function floatCubeTarget(size: number, o: { name: string; levels?: number
 }
 
 /** Float data uploaded once (tables, images): width x height texels of `format`, bottom row first. */
-export function floatDataTexture(data: Float32Array, width: number, height: number, format: THREE.PixelFormat, o: { name: string; filter?: TargetFilter }): THREE.DataTexture {
+export function floatDataTexture(
+  data: Float32Array,
+  width: number,
+  height: number,
+  format: THREE.PixelFormat,
+  o: { name: string; filter?: TargetFilter },
+): THREE.DataTexture {
   const t = new THREE.DataTexture(data, width, height, format, THREE.FloatType);
   t.minFilter = filterOf(o.filter);
   t.magFilter = filterOf(o.filter);

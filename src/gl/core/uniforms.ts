@@ -119,7 +119,8 @@ export class UniformBlock<S extends UniformSpecs> {
 
   /** The typed uniforms of a material made with `create()` (a TypeError for any other material). */
   of(material: THREE.ShaderMaterial): Uniforms<S> {
-    if (!this.declares(material.uniforms)) throw new TypeError(`${material.name || 'material'}: its uniforms are not of this declaration (${this.names.join(', ')})`);
+    if (!this.declares(material.uniforms))
+      throw new TypeError(`${material.name || 'material'}: its uniforms are not of this declaration (${this.names.join(', ')})`);
     return material.uniforms as unknown as Uniforms<S>;
   }
 
@@ -148,7 +149,13 @@ export function declarationOf(material: THREE.Material): UniformBlock<UniformSpe
 
 /** Uniforms three.js sets by itself on every program (WebGLRenderer, p_uniforms.setValue). */
 const THREE_BUILTINS: ReadonlySet<string> = new Set([
-  'modelMatrix', 'modelViewMatrix', 'projectionMatrix', 'viewMatrix', 'normalMatrix', 'cameraPosition', 'isOrthographic',
+  'modelMatrix',
+  'modelViewMatrix',
+  'projectionMatrix',
+  'viewMatrix',
+  'normalMatrix',
+  'cameraPosition',
+  'isOrthographic',
 ]);
 
 /** `uniform <type> uName` (or `uName[N]`) declarations in a GLSL source, preprocessor branches included. */

@@ -15,8 +15,15 @@
  */
 import type { Material, Model, Vec3 } from '../../brdf/index';
 import {
-  D_GGX, G1_Smith, INV_PI, alphaFromRoughness, evaluateTerms, radicalInverseBase2, resolveModel,
-  sampleCosineHemisphere, sampleGGX_VNDF,
+  D_GGX,
+  G1_Smith,
+  INV_PI,
+  alphaFromRoughness,
+  evaluateTerms,
+  radicalInverseBase2,
+  resolveModel,
+  sampleCosineHemisphere,
+  sampleGGX_VNDF,
 } from '../../brdf/index';
 import { orthonormalBasis } from '../../brdf/integrate/basis';
 import { pcgHash, sobol2Bits } from '../../brdf/integrate/random';
@@ -69,8 +76,14 @@ export interface PixelEstimate {
  * view v, environment radiance `radiance`, the scramble keys of the pixel.
  */
 export function estimatePixel(
-  m: Material, n: Vec3, v: Vec3, keys: readonly [number, number], first: number, count: number,
-  modelIn?: Model, radiance = 1,
+  m: Material,
+  n: Vec3,
+  v: Vec3,
+  keys: readonly [number, number],
+  first: number,
+  count: number,
+  modelIn?: Model,
+  radiance = 1,
 ): PixelEstimate {
   const model = resolveModel(modelIn);
   const roughness = Math.min(1, Math.max(0, m.roughness));

@@ -46,5 +46,8 @@ export function heatTicks(): { label: string; position: number }[] {
 
 function superscript(e: number): string {
   const digits: Record<string, string> = { '-': '⁻', '0': '⁰', '1': '¹', '2': '²', '3': '³', '4': '⁴', '5': '⁵', '6': '⁶', '7': '⁷', '8': '⁸', '9': '⁹' };
-  return String(e).split('').map((c) => digits[c] ?? c).join('');
+  return String(e)
+    .split('')
+    .map((c) => digits[c] ?? c)
+    .join('');
 }

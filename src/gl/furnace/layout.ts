@@ -184,14 +184,20 @@ export function canvasLayout(columns: number, rows: number, arrangement: Arrange
   const panelH = L.title + cellsH;
   if (arrangement === 'side-by-side') {
     return {
-      arrangement, columns, rows, pitch,
+      arrangement,
+      columns,
+      rows,
+      pitch,
       width: 2 * L.padding + 2 * cellsW + L.panelGap,
       height: 2 * L.padding + panelH,
       panels: [panel(L.padding, L.padding), panel(L.padding + cellsW + L.panelGap, L.padding)],
     };
   }
   return {
-    arrangement, columns, rows, pitch,
+    arrangement,
+    columns,
+    rows,
+    pitch,
     width: 2 * L.padding + cellsW,
     height: 2 * L.padding + 2 * panelH + L.panelGap,
     panels: [panel(L.padding, L.padding), panel(L.padding, L.padding + panelH + L.panelGap)],

@@ -18,9 +18,7 @@ import { hexToLinear } from '../../color/srgb';
 import type { FurnaceScalars } from '../../state/furnace';
 import { BACKGROUND } from '../material/view';
 import { FurnaceView, type FurnaceScene, type FurnaceViewMode } from './view';
-import {
-  cellSize, luminanceAt, sphereStats, sphereValues, texelOffset, type CanvasLayout, type EnergyStats, type TargetSize,
-} from './layout';
+import { cellSize, luminanceAt, sphereStats, sphereValues, texelOffset, type CanvasLayout, type EnergyStats, type TargetSize } from './layout';
 
 /** Wall time one frame's batch of ground-truth samples aims at (the rest of the page stays responsive). */
 export const BATCH_TARGET_MS = 30;
@@ -47,8 +45,12 @@ export function nextBatch(count: number, ms: number): number {
 /** What the GPU renders for a furnace's parameters. */
 export function sceneFromParams(p: FurnaceScalars): FurnaceScene {
   return {
-    roughness: p.roughness, metallic: p.metallic, albedo: hexToLinear(p.albedo) as Vec3,
-    geometry: p.geometry, multiScatter: p.multiScatter, cell: cellSize(p.resolution),
+    roughness: p.roughness,
+    metallic: p.metallic,
+    albedo: hexToLinear(p.albedo) as Vec3,
+    geometry: p.geometry,
+    multiScatter: p.multiScatter,
+    cell: cellSize(p.resolution),
   };
 }
 
@@ -75,7 +77,10 @@ export class FurnaceProgress {
    * `params` gives the current parameters (read live: a change of `samples` continues or stops
    * the sum without a restart); `onComplete` runs when a draw adds the ground truth's last batch.
    */
-  constructor(private readonly params: () => FurnaceScalars, private readonly onComplete: () => void = () => {}) {}
+  constructor(
+    private readonly params: () => FurnaceScalars,
+    private readonly onComplete: () => void = () => {},
+  ) {}
 
   /** The ground truth has every sample asked for, and the fast path is drawn. */
   get converged(): boolean {

@@ -62,15 +62,31 @@ export function buildFurnaceShaders(entry: Entry, geometry: GeometryModel = 'sch
 const GRID = { uRadiance: float(FURNACE_RADIANCE), uRows: int(1), uCell: int(1) };
 /** The spheres' materials (truth.frag, fast.frag). */
 const SPHERES = {
-  uAlbedo: vec3(1, 1, 1), uRoughness: floatArray(FURNACE_MAX_COLUMNS), uMetallic: floatArray(FURNACE_MAX_ROWS),
+  uAlbedo: vec3(1, 1, 1),
+  uRoughness: floatArray(FURNACE_MAX_COLUMNS),
+  uMetallic: floatArray(FURNACE_MAX_ROWS),
 };
 const TRUTH = defineUniforms({
-  ...GRID, ...SPHERES, uColumns: int(1), uPrevious: texture(), uKeepPrevious: bool(), uFirstSample: int(), uSampleCount: int(),
+  ...GRID,
+  ...SPHERES,
+  uColumns: int(1),
+  uPrevious: texture(),
+  uKeepPrevious: bool(),
+  uFirstSample: int(),
+  uSampleCount: int(),
 });
 const FAST = defineUniforms({ ...GRID, ...SPHERES, uDfgLut: texture() });
 const DISPLAY = defineUniforms({
-  ...GRID, uColumns: int(1), uSource: texture(), uScale: float(1), uView: int(), uPanelTopLeft: vec2(), uCellPx: float(1),
-  uPitch: vec2(1, 1), uLuminance: vec3(...REC709_LUMINANCE), uLogRange: vec2(HEAT_LOG_MIN, HEAT_LOG_MAX),
+  ...GRID,
+  uColumns: int(1),
+  uSource: texture(),
+  uScale: float(1),
+  uView: int(),
+  uPanelTopLeft: vec2(),
+  uCellPx: float(1),
+  uPitch: vec2(1, 1),
+  uLuminance: vec3(...REC709_LUMINANCE),
+  uLogRange: vec2(HEAT_LOG_MIN, HEAT_LOG_MAX),
   uStops: vec3Array(HEAT_STOPS.length, (i) => HEAT_STOPS[i]!),
 });
 /** The energy table of the Kulla-Conty lobe (src/gl/material/energyTexture.ts), with multi-scatter. */

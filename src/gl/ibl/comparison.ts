@@ -112,7 +112,13 @@ export class IblComparison {
     three: new Float32Array(COMPARE_SIZE * COMPARE_SIZE * 4),
     groundTruth: new Float32Array(COMPARE_SIZE * COMPARE_SIZE * 4),
   };
-  private threeScene: { scene: THREE.Scene; mesh: THREE.Mesh; material: THREE.MeshStandardMaterial; camera: THREE.PerspectiveCamera; sceneName: IblScene } | null = null;
+  private threeScene: {
+    scene: THREE.Scene;
+    mesh: THREE.Mesh;
+    material: THREE.MeshStandardMaterial;
+    camera: THREE.PerspectiveCamera;
+    sceneName: IblScene;
+  } | null = null;
   state: ComparisonState = emptyState();
 
   /** The accumulation target holding the current ground-truth sums (divide by groundTruthSamples). */
@@ -306,7 +312,7 @@ export class IblComparison {
     }
     const rmse = (sq: number) => (pixels ? Math.sqrt(sq / (3 * pixels)) : Number.NaN);
     const threeOk = this.threeReady;
-    const irradianceMs = s.irradiance === 'sh' ? env.shMs : env.irradianceCube(needFor(s).irradiance!)?.ms ?? Number.NaN;
+    const irradianceMs = s.irradiance === 'sh' ? env.shMs : (env.irradianceCube(needFor(s).irradiance!)?.ms ?? Number.NaN);
     const prefilterMs = env.prefilteredChain(s.prefilter)?.ms ?? Number.NaN;
     const pmremMs = env.pmremTexture()?.ms ?? Number.NaN;
     this.state = {
@@ -318,10 +324,26 @@ export class IblComparison {
       pixels,
       heatMax: Math.max(percentile(perPixel.ss, 0.995), threeOk ? percentile(perPixel.three, 0.995) : 0),
       modes: [
-        { name: 'split-sum', rmse: rmse(acc.ss.sq), maxAbsError: pixels ? acc.ss.max : Number.NaN, precomputeMs: env.environmentMs + prefilterMs + irradianceMs },
-        { name: 'three-pmrem', rmse: threeOk ? rmse(acc.three.sq) : Number.NaN, maxAbsError: threeOk && pixels ? acc.three.max : Number.NaN, precomputeMs: pmremMs },
+        {
+          name: 'split-sum',
+          rmse: rmse(acc.ss.sq),
+          maxAbsError: pixels ? acc.ss.max : Number.NaN,
+          precomputeMs: env.environmentMs + prefilterMs + irradianceMs,
+        },
+        {
+          name: 'three-pmrem',
+          rmse: threeOk ? rmse(acc.three.sq) : Number.NaN,
+          maxAbsError: threeOk && pixels ? acc.three.max : Number.NaN,
+          precomputeMs: pmremMs,
+        },
       ],
-      timings: { environment: env.environmentMs, prefilter: prefilterMs, irradiance: env.irradianceCube(needFor(s).irradiance!)?.ms ?? Number.NaN, sh: env.shMs, pmrem: pmremMs },
+      timings: {
+        environment: env.environmentMs,
+        prefilter: prefilterMs,
+        irradiance: env.irradianceCube(needFor(s).irradiance!)?.ms ?? Number.NaN,
+        sh: env.shMs,
+        pmrem: pmremMs,
+      },
     };
   }
 
@@ -341,8 +363,15 @@ function percentile(values: number[], q: number): number {
 
 function emptyState(): ComparisonState {
   return {
-    phase: 'precomputing', groundTruthSamples: 0, groundTruthTarget: 0, groundTruthNoise: Number.NaN, groundTruthMean: Number.NaN,
-    pixels: 0, modes: [], heatMax: 0, timings: { environment: NaN, prefilter: NaN, irradiance: NaN, sh: NaN, pmrem: NaN },
+    phase: 'precomputing',
+    groundTruthSamples: 0,
+    groundTruthTarget: 0,
+    groundTruthNoise: Number.NaN,
+    groundTruthMean: Number.NaN,
+    pixels: 0,
+    modes: [],
+    heatMax: 0,
+    timings: { environment: NaN, prefilter: NaN, irradiance: NaN, sh: NaN, pmrem: NaN },
   };
 }
 

@@ -97,9 +97,7 @@ export function heatRampCss(): string {
 }
 
 /** What shaders/ibl/iblDisplay.frag draws (uMode); GLSL compares it with DISPLAY_<MODE>. */
-export const DISPLAY_MODES = [
-  'compare', 'heat', 'cube', 'cube-irradiance', 'sh', 'irradiance-difference', 'equirect', 'lut',
-] as const;
+export const DISPLAY_MODES = ['compare', 'heat', 'cube', 'cube-irradiance', 'sh', 'irradiance-difference', 'equirect', 'lut'] as const;
 export type DisplayMode = (typeof DISPLAY_MODES)[number];
 
 /** The scenes shaders/ibl/scene.glsl traces (uScene); GLSL compares it with IBL_SCENE_<SCENE>. */

@@ -88,7 +88,14 @@ export function drawCube(renderer: THREE.WebGLRenderer, o: DisplayOptions, cube:
 export type IrradianceView = 'sh' | 'convolution' | 'difference';
 
 /** Irradiance / pi, from SH or from the convolved cube, or |SH - convolution| / pi on the ramp. */
-export function drawIrradiance(renderer: THREE.WebGLRenderer, o: DisplayOptions, view: IrradianceView, sh: readonly Vec3[], cube: THREE.CubeTexture, heatMax: number): void {
+export function drawIrradiance(
+  renderer: THREE.WebGLRenderer,
+  o: DisplayOptions,
+  view: IrradianceView,
+  sh: readonly Vec3[],
+  cube: THREE.CubeTexture,
+  heatMax: number,
+): void {
   const mode: DisplayMode = view === 'sh' ? 'sh' : view === 'convolution' ? 'cube-irradiance' : 'irradiance-difference';
   const d = setup(mode, o);
   const u = d.uniforms;

@@ -56,7 +56,10 @@ export class IblEngine {
   private updatedThisTask = false;
   private lastState = '';
 
-  constructor(params: IblParams, private readonly onChange: (scope: ChangeScope) => void) {
+  constructor(
+    params: IblParams,
+    private readonly onChange: (scope: ChangeScope) => void,
+  ) {
     this.settings = settingsFromParams(params);
     this.load(this.settings.environment);
   }

@@ -149,9 +149,13 @@ export function loadEnvironment(id: EnvironmentId): Promise<EquirectImage> {
 
 async function generate(id: EnvironmentId): Promise<EquirectImage> {
   switch (id) {
-    case 'furnace': return furnaceImage();
-    case 'sun-sky': return sunSkyImage();
-    case 'texel': return singleTexelImage();
-    default: return decodeExr(dataUrlBytes(await EXR_MODULES[id]()));
+    case 'furnace':
+      return furnaceImage();
+    case 'sun-sky':
+      return sunSkyImage();
+    case 'texel':
+      return singleTexelImage();
+    default:
+      return decodeExr(dataUrlBytes(await EXR_MODULES[id]()));
   }
 }

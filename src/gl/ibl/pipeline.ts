@@ -14,9 +14,7 @@ import * as THREE from 'three';
 import type { Vec3 } from '../../brdf/index';
 import { drawFullscreen } from '../core/fullscreenPass';
 import { floatCubeTarget, floatDataTexture } from '../core/targets';
-import {
-  ENV_CUBE_SIZE, IRRADIANCE_CUBE_SIZE, PREFILTER_LEVELS, levelRoughness, prefilterSamplesAt,
-} from './constants';
+import { ENV_CUBE_SIZE, IRRADIANCE_CUBE_SIZE, PREFILTER_LEVELS, levelRoughness, prefilterSamplesAt } from './constants';
 import { buildSamplingTables, type EquirectImage, type SamplingTables } from './equirect';
 import type { EnvironmentId } from './environments';
 import { iblProgram } from './programs';
@@ -35,7 +33,6 @@ export interface PrefilterSettings {
   /** GGX samples per texel of mip 1 (see prefilterSamplesAt; mip 0 is the mirror: one sample). */
   samples: number;
 }
-
 
 export interface IrradianceSettings {
   samples: number;
@@ -88,7 +85,10 @@ export class EnvironmentGpu {
   private pmrem: Timed<THREE.WebGLRenderTarget> | null = null;
   private disposed = false;
 
-  constructor(readonly id: EnvironmentId, readonly image: EquirectImage) {
+  constructor(
+    readonly id: EnvironmentId,
+    readonly image: EquirectImage,
+  ) {
     const t0 = performance.now();
     this.sh = irradianceCoefficients(projectSH9(image));
     this.shMs = performance.now() - t0;
@@ -125,9 +125,12 @@ export class EnvironmentGpu {
   }
 
   isReady(need: Need): boolean {
-    return this.base !== null && this.prefilteredChain(need.prefilter) !== null
-      && (need.irradiance === null || this.irradianceCube(need.irradiance) !== null)
-      && (!need.pmrem || this.pmrem !== null);
+    return (
+      this.base !== null &&
+      this.prefilteredChain(need.prefilter) !== null &&
+      (need.irradiance === null || this.irradianceCube(need.irradiance) !== null) &&
+      (!need.pmrem || this.pmrem !== null)
+    );
   }
 
   /**

@@ -50,9 +50,8 @@ export function cameraPose(scene: IblScene): CameraPose {
   const [az, el] = scene === 'floor' ? [FLOOR_CAMERA.azimuthDeg, FLOOR_CAMERA.elevationDeg] : [0, 0];
   const d = directionFromAngles(az, el);
   const position: Vec3 = [d[0] * CAMERA_DISTANCE, d[1] * CAMERA_DISTANCE, d[2] * CAMERA_DISTANCE];
-  const forward = scene === 'floor'
-    ? directionFromAngles(FLOOR_CAMERA.azimuthDeg + 180, -FLOOR_CAMERA.pitchDownDeg)
-    : normalize([-position[0], -position[1], -position[2]]);
+  const forward =
+    scene === 'floor' ? directionFromAngles(FLOOR_CAMERA.azimuthDeg + 180, -FLOOR_CAMERA.pitchDownDeg) : normalize([-position[0], -position[1], -position[2]]);
   const right = normalize(cross(forward, [0, 1, 0]));
   const up = cross(right, forward);
   return { position, right, up, forward, tanHalfFov: Math.tan((FOV_DEG * Math.PI) / 360) };

@@ -11,11 +11,7 @@ import { texelDirection, texelSolidAngle, type EquirectImage } from './equirect'
 /** The nine real SH basis functions at a unit direction (eq. 3 of the paper). */
 export function shBasis(d: Vec3): number[] {
   const [x, y, z] = d;
-  return [
-    SH_K00,
-    SH_K1 * y, SH_K1 * z, SH_K1 * x,
-    SH_K2 * x * y, SH_K2 * y * z, SH_K20 * (3 * z * z - 1), SH_K2 * x * z, SH_K22 * (x * x - y * y),
-  ];
+  return [SH_K00, SH_K1 * y, SH_K1 * z, SH_K1 * x, SH_K2 * x * y, SH_K2 * y * z, SH_K20 * (3 * z * z - 1), SH_K2 * x * z, SH_K22 * (x * x - y * y)];
 }
 
 /** Band of coefficient k (0, 1 1 1, 2 2 2 2 2). */

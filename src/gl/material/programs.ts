@@ -87,7 +87,10 @@ const MULTI_SCATTER_UNIFORMS = MATERIAL_UNIFORMS.extend({
  * tests/glsl). `overrides` replaces defines, the generated constants included (tests inject
  * deliberate errors with it).
  */
-export function buildMaterialShaders(variant: MaterialVariant, overrides: Readonly<Record<string, string>> = {}): { vertex: BuiltShader; fragment: BuiltShader } {
+export function buildMaterialShaders(
+  variant: MaterialVariant,
+  overrides: Readonly<Record<string, string>> = {},
+): { vertex: BuiltShader; fragment: BuiltShader } {
   const { defines, precision } = variantBuildOptions(validateVariant(variant));
   return {
     vertex: buildShader('material.vert', { stage: 'vertex' }),

@@ -58,9 +58,7 @@ export function nearestAttribute(attr: string, known: readonly string[]): string
  * `rougness is not an attribute of <pbr-material> (did you mean roughness?); ignored.`
  * A hint, where a widget has one for a name people reach for, replaces the nearest name.
  */
-export function unknownAttributeMessage(
-  attr: string, tag: string, known: readonly string[], hints: Readonly<Record<string, string>> = {},
-): string {
+export function unknownAttributeMessage(attr: string, tag: string, known: readonly string[], hints: Readonly<Record<string, string>> = {}): string {
   // A name far longer than any valid one is nobody's near miss (and the distance is quadratic).
   const nearest = attr.length <= NEAR_MISS_MAX_LENGTH ? nearestAttribute(attr, known) : null;
   const hint = Object.hasOwn(hints, attr) ? hints[attr] : nearest;

@@ -15,12 +15,7 @@ export interface Control {
  * for enums, a checkbox for booleans, a colour input with its hex value for colours.
  * User input goes to `onInput(value)`; `sync` puts a refused or clamped value back.
  */
-export function schemaControl<S extends Schema>(
-  store: ParamStore<S>,
-  name: keyof S & string,
-  idPrefix: string,
-  onInput: (value: unknown) => void,
-): Control {
+export function schemaControl<S extends Schema>(store: ParamStore<S>, name: keyof S & string, idPrefix: string, onInput: (value: unknown) => void): Control {
   const spec: ParamSpec = store.schema[name]!;
   const id = `${idPrefix}-${name}`;
   const row = document.createElement('div');
@@ -95,7 +90,10 @@ export interface ControlSelection<S extends Schema> {
  * Without the attribute, `defaults` (group names) apply.
  */
 export function selectControls<S extends Schema>(
-  raw: string | null | undefined, groups: ControlGroups<S>, schema: S, defaults: readonly string[],
+  raw: string | null | undefined,
+  groups: ControlGroups<S>,
+  schema: S,
+  defaults: readonly string[],
 ): ControlSelection<S> {
   const tokens = raw === null || raw === undefined ? [...defaults] : raw.split(/[\s,]+/).filter(Boolean);
   const names = new Set<keyof S & string>();
@@ -106,9 +104,7 @@ export function selectControls<S extends Schema>(
     else if (Object.hasOwn(schema, tok)) names.add(tok as keyof S & string);
     else if (tok !== 'none') unknown.push(tok);
   }
-  const message = unknown.length
-    ? `controls="${raw}": ${unknown.join(', ')} is not a control group or parameter; ignored.`
-    : null;
+  const message = unknown.length ? `controls="${raw}": ${unknown.join(', ')} is not a control group or parameter; ignored.` : null;
   return { names, message };
 }
 

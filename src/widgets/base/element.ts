@@ -277,7 +277,8 @@ function templateOf(ctor: PbrElementClass): HTMLTemplateElement {
  * with one property per schema parameter that reads and writes through the validating store.
  */
 export function defineWidget<S extends Schema>(
-  tag: string, ctor: (abstract new () => PbrElement<S>) & { schema: S; tag: string; styles?: CSSResultGroup },
+  tag: string,
+  ctor: (abstract new () => PbrElement<S>) & { schema: S; tag: string; styles?: CSSResultGroup },
 ): void {
   ctor.tag = tag;
   for (const name of Object.keys(ctor.schema)) {

@@ -6,11 +6,13 @@
  */
 export function renderMessageBox(box: HTMLElement, messages: readonly string[], action: MessageAction | null = null): void {
   const list = box instanceof HTMLUListElement ? box : box.querySelector('ul')!;
-  list.replaceChildren(...messages.map((m) => {
-    const li = document.createElement('li');
-    li.textContent = m;
-    return li;
-  }));
+  list.replaceChildren(
+    ...messages.map((m) => {
+      const li = document.createElement('li');
+      li.textContent = m;
+      return li;
+    }),
+  );
   const item = action ? [...list.children].find((li) => li.textContent === action.message) : undefined;
   if (action && item) {
     // In the message's own item, so the button sits with what it answers.

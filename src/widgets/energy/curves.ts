@@ -4,10 +4,7 @@
  * BRDF integrals in all), each yielding to the page between slices so the page stays responsive.
  * A hidden panel's curves are not computed (they are when it is shown).
  */
-import {
-  albedoCurve, averageCurveAsync, energyHeadline, energyKeys,
-  type EnergyHeadline, type EnergyPoint,
-} from '../../plots/energy';
+import { albedoCurve, averageCurveAsync, energyHeadline, energyKeys, type EnergyHeadline, type EnergyPoint } from '../../plots/energy';
 import type { EnergyValues } from '../../state/energy';
 import { ALBEDO_NODES } from './albedo-view';
 import { AVERAGE_NODES } from './average-view';

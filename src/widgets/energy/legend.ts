@@ -21,9 +21,11 @@ function legendItem(text: string, swatch: (svg: SVGSVGElement) => void): HTMLLIE
 /** The legend's entries: each curve, then the shaded lost energy. */
 export function legendItems(): HTMLLIElement[] {
   return [
-    ...energyKeys().map((k) => legendItem(curveName(k), (sw) => {
-      svgEl('line', { x1: 0, y1: 5, x2: 30, y2: 5, class: curveClass(k, false) }, sw);
-    })),
+    ...energyKeys().map((k) =>
+      legendItem(curveName(k), (sw) => {
+        svgEl('line', { x1: 0, y1: 5, x2: 30, y2: 5, class: curveClass(k, false) }, sw);
+      }),
+    ),
     legendItem('lost energy 1 − E (highlighted model)', (sw) => {
       svgEl('rect', { x: 0, y: 0, width: 30, height: 10, class: 'lost' }, sw);
     }),

@@ -8,10 +8,7 @@ import { ENERGY_FRAME, bandPath, linePath, xyScales, type XYScales } from '../..
 import { setAttrs, svgEl, svgText } from '../base/svg';
 import { installCursor, type CursorMove } from './interaction';
 import { curveClass } from './legend';
-import {
-  coincidentNote, cursorDescription, cursorValuesText, curveName, keyId, valueTableHtml,
-  type CursorReadout, type PanelId,
-} from './readout';
+import { coincidentNote, cursorDescription, cursorValuesText, curveName, keyId, valueTableHtml, type CursorReadout, type PanelId } from './readout';
 import { setHtml } from '../base/html';
 
 /** What differs between the two plots. */
@@ -64,7 +61,11 @@ export class EnergyPanel {
   private roughness = 1;
 
   /** Append the panel to `host`; `id` prefixes the ids of its title and description. */
-  constructor(host: HTMLElement, id: string, private readonly view: PanelView) {
+  constructor(
+    host: HTMLElement,
+    id: string,
+    private readonly view: PanelView,
+  ) {
     const F = ENERGY_FRAME;
     this.figure = document.createElement('figure');
     this.figure.className = `panel ${view.kind}`;
@@ -161,13 +162,25 @@ export class EnergyPanel {
   private cursorTarget(): SVGRectElement {
     const F = ENERGY_FRAME;
     const { margin } = F;
-    return svgEl('rect', {
-      class: 'cursor-target', x: margin.left, y: margin.top,
-      width: F.width - margin.left - margin.right, height: F.height - margin.top - margin.bottom,
-      tabindex: 0, role: 'slider', 'aria-label': this.view.cursorLabel,
-      'aria-valuemin': 0, 'aria-valuemax': 1, 'aria-orientation': 'horizontal',
-      'aria-valuenow': this.view.initialX, 'aria-valuetext': 'computing…',
-    }, this.overlay);
+    return svgEl(
+      'rect',
+      {
+        class: 'cursor-target',
+        x: margin.left,
+        y: margin.top,
+        width: F.width - margin.left - margin.right,
+        height: F.height - margin.top - margin.bottom,
+        tabindex: 0,
+        role: 'slider',
+        'aria-label': this.view.cursorLabel,
+        'aria-valuemin': 0,
+        'aria-valuemax': 1,
+        'aria-orientation': 'horizontal',
+        'aria-valuenow': this.view.initialX,
+        'aria-valuetext': 'computing…',
+      },
+      this.overlay,
+    );
   }
 
   private drawAxes(): void {
@@ -200,7 +213,11 @@ export class EnergyPanel {
     const inner = pts.filter((q) => q.x >= LOST_LABEL_RANGE[0] && q.x <= LOST_LABEL_RANGE[1]);
     const widest = inner.reduce((a, b) => (1 - b.y > 1 - a.y ? b : a), inner[0] ?? pts[0]!);
     if (1 - widest.y > LOST_LABEL_MIN_WIDTH) {
-      svgText('lost: 1 − E', { x: s.x(widest.x), y: s.y((1 + widest.y) / 2), 'text-anchor': 'middle', 'dominant-baseline': 'middle', class: 'lost-label' }, this.layers.marks);
+      svgText(
+        'lost: 1 − E',
+        { x: s.x(widest.x), y: s.y((1 + widest.y) / 2), 'text-anchor': 'middle', 'dominant-baseline': 'middle', class: 'lost-label' },
+        this.layers.marks,
+      );
     }
   }
 

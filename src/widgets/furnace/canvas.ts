@@ -21,7 +21,11 @@ export class FurnaceCanvas {
   arrangement: Arrangement = 'stacked';
   layout: CanvasLayout;
 
-  constructor(private readonly els: CanvasElements, columns: number, rows: number) {
+  constructor(
+    private readonly els: CanvasElements,
+    columns: number,
+    rows: number,
+  ) {
     els.canvas.style.background = BACKGROUND;
     this.layout = canvasLayout(columns, rows, this.arrangement);
   }

@@ -35,9 +35,7 @@ import { FurnaceCanvas } from './canvas';
 import { installKeyboard, installPointer, type InteractionTarget } from './interaction';
 import { buildLegend, showLegend } from './legend';
 import { renderNumbers } from './numbers';
-import {
-  furnaceReadout, textAlternative, pointSentence, progressText, sphereSentence, type FurnaceReadout, type SpherePixelValues,
-} from './readout';
+import { furnaceReadout, textAlternative, pointSentence, progressText, sphereSentence, type FurnaceReadout, type SpherePixelValues } from './readout';
 import { FURNACE_TEMPLATE } from './template';
 import STYLES from './styles.css?inline';
 
@@ -53,15 +51,23 @@ export class PbrFurnace extends PbrElement<FurnaceSchema> implements RenderClien
   static override styles = widgetStyles(STYLES);
 
   readonly canvas: HTMLCanvasElement;
-  private readonly progress = new FurnaceProgress(() => this.store.values, () => this.groundTruthComplete());
+  private readonly progress = new FurnaceProgress(
+    () => this.store.values,
+    () => this.groundTruthComplete(),
+  );
   private readonly renderer = new RendererHandle(this, this, {
     onRestored: () => this.progress.contextRestored(),
     onRelease: () => this.progress.release(),
   });
   private readonly picture: FurnaceCanvas;
   private readonly els: {
-    progress: HTMLElement; progressBar: HTMLProgressElement; live: HTMLElement; legend: HTMLElement;
-    controls: HTMLElement; numbers: HTMLTableSectionElement; pick: HTMLElement;
+    progress: HTMLElement;
+    progressBar: HTMLProgressElement;
+    live: HTMLElement;
+    legend: HTMLElement;
+    controls: HTMLElement;
+    numbers: HTMLTableSectionElement;
+    pick: HTMLElement;
   };
   private readonly controlsShown = new Map<FurnaceScalarName, Control>();
   private readonly hostResize = new ResizeObserver(() => this.resize());
@@ -74,12 +80,19 @@ export class PbrFurnace extends PbrElement<FurnaceSchema> implements RenderClien
     const q = <T extends Element>(sel: string) => this.root.querySelector(sel) as T;
     this.canvas = q<HTMLCanvasElement>('canvas');
     this.els = {
-      progress: q('.progress span'), progressBar: q('progress'), live: q('.live'), legend: q('.legend'),
-      controls: q('.controls'), numbers: q('tbody'), pick: q('.pick'),
+      progress: q('.progress span'),
+      progressBar: q('progress'),
+      live: q('.live'),
+      legend: q('.legend'),
+      controls: q('.controls'),
+      numbers: q('tbody'),
+      pick: q('.pick'),
     };
     const p = this.store.values;
     this.picture = new FurnaceCanvas(
-      { stage: q('.stage'), canvas: this.canvas, overlay: q('.overlay'), selection: q('.selection') }, p.roughness.length, p.metallic.length,
+      { stage: q('.stage'), canvas: this.canvas, overlay: q('.overlay'), selection: q('.selection') },
+      p.roughness.length,
+      p.metallic.length,
     );
     this.buildControls();
     buildLegend(this.els.legend);

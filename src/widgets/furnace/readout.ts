@@ -57,8 +57,7 @@ export const range = (s: EnergyStats) => (Number.isFinite(s.min) ? `${s.min.toFi
 
 /** Every sphere of a grid, row-major (roughness fastest): its column, row and index. */
 export function forEachSphere(columns: number, rows: number, fn: (column: number, row: number, index: number) => void): void {
-  for (let row = 0; row < rows; row++)
-    for (let column = 0; column < columns; column++) fn(column, row, row * columns + column);
+  for (let row = 0; row < rows; row++) for (let column = 0; column < columns; column++) fn(column, row, row * columns + column);
 }
 
 /** The numbers shown, from the float targets as last read back. */
@@ -67,13 +66,23 @@ export function furnaceReadout(p: FurnaceScalars, progress: FurnaceProgress): Fu
   forEachSphere(p.roughness.length, p.metallic.length, (column, row) => {
     const { truth, fast } = progress.stats(column, row);
     spheres.push({
-      roughness: p.roughness[column]!, metallic: p.metallic[row]!, albedo: p.albedo,
-      compensated: p.multiScatter, truth, fast,
+      roughness: p.roughness[column]!,
+      metallic: p.metallic[row]!,
+      albedo: p.albedo,
+      compensated: p.multiScatter,
+      truth,
+      fast,
     });
   });
   return {
-    spheres, geometry: p.geometry, multiScatter: p.multiScatter, view: p.view,
-    samples: progress.samplesRead, targetSamples: p.samples, converged: progress.converged, cell: cellSize(p.resolution),
+    spheres,
+    geometry: p.geometry,
+    multiScatter: p.multiScatter,
+    view: p.view,
+    samples: progress.samplesRead,
+    targetSamples: p.samples,
+    converged: progress.converged,
+    cell: cellSize(p.resolution),
   };
 }
 
@@ -81,13 +90,15 @@ export function furnaceReadout(p: FurnaceScalars, progress: FurnaceProgress): Fu
 export function textAlternative(p: FurnaceScalars, r: FurnaceReadout, arrangement: Arrangement): string {
   const geometry = FURNACE_SCHEMA.geometry.options.find((o) => o.value === p.geometry)?.label ?? p.geometry;
   const count = p.roughness.length * p.metallic.length;
-  const centres = r.spheres.map((s) => `r ${fmtList(s.roughness)}${p.metallic.length > 1 ? ` m ${fmtList(s.metallic)}` : ''} ${energy(s.truth.centre)}/${energy(s.fast.centre)}`);
+  const centres = r.spheres.map(
+    (s) => `r ${fmtList(s.roughness)}${p.metallic.length > 1 ? ` m ${fmtList(s.metallic)}` : ''} ${energy(s.truth.centre)}/${energy(s.fast.centre)}`,
+  );
   const parts = [
-    `White furnace: ${count} sphere${count === 1 ? '' : 's'}, albedo ${p.albedo}, metallic ${p.metallic.map(fmtList).join(', ')}, `
-      + `roughness ${p.roughness.map(fmtList).join(', ')}, in an environment of radiance 1`,
+    `White furnace: ${count} sphere${count === 1 ? '' : 's'}, albedo ${p.albedo}, metallic ${p.metallic.map(fmtList).join(', ')}, ` +
+      `roughness ${p.roughness.map(fmtList).join(', ')}, in an environment of radiance 1`,
     `${geometry}, multiple-scattering compensation ${p.multiScatter ? 'on' : 'off'}`,
-    `${arrangement === 'side-by-side' ? 'left' : 'top'}: ground truth (Monte Carlo, ${r.samples} of ${r.targetSamples} samples per pixel); `
-      + `${arrangement === 'side-by-side' ? 'right' : 'bottom'}: fast path (split-sum LUT${p.multiScatter ? ' and Kulla-Conty compensation' : ''})`,
+    `${arrangement === 'side-by-side' ? 'left' : 'top'}: ground truth (Monte Carlo, ${r.samples} of ${r.targetSamples} samples per pixel); ` +
+      `${arrangement === 'side-by-side' ? 'right' : 'bottom'}: fast path (split-sum LUT${p.multiScatter ? ' and Kulla-Conty compensation' : ''})`,
     `${formatValue(FURNACE_SCHEMA.view, p.view)} view`,
     `reflected energy at the sphere centres, ground truth/fast path: ${centres.join(', ')}`,
   ];
@@ -96,16 +107,16 @@ export function textAlternative(p: FurnaceScalars, r: FurnaceReadout, arrangemen
 
 /** The progress line under the picture. */
 export function progressText(r: FurnaceReadout): string {
-  return r.converged
-    ? `Ground truth: ${r.samples} samples per pixel (complete).`
-    : `Ground truth: ${r.samples} of ${r.targetSamples} samples per pixel…`;
+  return r.converged ? `Ground truth: ${r.samples} samples per pixel (complete).` : `Ground truth: ${r.samples} of ${r.targetSamples} samples per pixel…`;
 }
 
 /** A selected sphere's numbers, as the live region says them. */
 export function sphereSentence(s: SphereReadout | undefined): string {
   if (!s) return '';
-  return `Roughness ${fmtList(s.roughness)}, metallic ${fmtList(s.metallic)}: ground truth ${energy(s.truth.centre)} at the centre `
-    + `(${range(s.truth)} over the sphere), fast path ${energy(s.fast.centre)} (${range(s.fast)}).`;
+  return (
+    `Roughness ${fmtList(s.roughness)}, metallic ${fmtList(s.metallic)}: ground truth ${energy(s.truth.centre)} at the centre ` +
+    `(${range(s.truth)} over the sphere), fast path ${energy(s.fast.centre)} (${range(s.fast)}).`
+  );
 }
 
 /** The pixel under a click: its n.v and both images' values, or why it is not on the sphere. */
@@ -120,6 +131,8 @@ export function pointSentence(s: SphereReadout, hit: CellHit, progress: FurnaceP
   if (!px || !values) {
     return `${name}: that point is the environment (radiance 1), not the sphere (radius ${sphereRadius(size.cell).toFixed(1)} px).`;
   }
-  return `${name}, pixel at n·v ${px.NdotV.toFixed(3)}: `
-    + `ground truth ${energy(values.truth)}, fast path ${energy(values.fast)} (difference ${(values.fast - values.truth).toFixed(4)}).`;
+  return (
+    `${name}, pixel at n·v ${px.NdotV.toFixed(3)}: ` +
+    `ground truth ${energy(values.truth)}, fast path ${energy(values.fast)} (difference ${(values.fast - values.truth).toFixed(4)}).`
+  );
 }

@@ -17,8 +17,11 @@ function imagePair(e: IblEngine, a: Image, b: Image): ImagePair {
   const t = e.targets;
   const gtScale = 1 / Math.max(1, e.state.groundTruthSamples);
   const image = (which: Image) =>
-    which === 'split-sum' ? { tex: t.splitSum.texture, scale: 1 }
-      : which === 'three' ? { tex: t.three.texture, scale: 1 } : { tex: t.groundTruth.texture, scale: gtScale };
+    which === 'split-sum'
+      ? { tex: t.splitSum.texture, scale: 1 }
+      : which === 'three'
+        ? { tex: t.three.texture, scale: 1 }
+        : { tex: t.groundTruth.texture, scale: gtScale };
   const A = image(a);
   const B = image(b);
   return { a: A.tex, scaleA: A.scale, b: B.tex, scaleB: B.scale, mask: t.splitSum.texture };
@@ -26,15 +29,27 @@ function imagePair(e: IblEngine, a: Image, b: Image): ImagePair {
 
 export class CompareView {
   private readonly els: {
-    splitCaption: HTMLElement; heatCaption: HTMLElement; threeCaption: HTMLElement;
-    errors: HTMLElement; errorsCaption: HTMLElement; legendMax: HTMLElement;
+    splitCaption: HTMLElement;
+    heatCaption: HTMLElement;
+    threeCaption: HTMLElement;
+    errors: HTMLElement;
+    errorsCaption: HTMLElement;
+    legendMax: HTMLElement;
   };
 
-  constructor(root: ShadowRoot, private readonly views: IblViews, private readonly ctx: IblContext) {
+  constructor(
+    root: ShadowRoot,
+    private readonly views: IblViews,
+    private readonly ctx: IblContext,
+  ) {
     const q = (sel: string) => root.querySelector<HTMLElement>(sel)!;
     this.els = {
-      splitCaption: q('.main figcaption .what'), heatCaption: q('.heat figcaption .what'), threeCaption: q('.three-caption'),
-      errors: q('.errors tbody'), errorsCaption: q('.errors caption'), legendMax: q('.legend .max'),
+      splitCaption: q('.main figcaption .what'),
+      heatCaption: q('.heat figcaption .what'),
+      threeCaption: q('.three-caption'),
+      errors: q('.errors tbody'),
+      errorsCaption: q('.errors caption'),
+      legendMax: q('.legend .max'),
     };
     q('.legend .bar').style.background = heatRampCss();
     for (const kind of COMPARISON_VIEWS) {
@@ -67,19 +82,24 @@ export class CompareView {
   /** The error table, its caption and the heat map's scale. */
   renderErrors(): void {
     const st = this.ctx.engine?.state;
-    this.els.errors.replaceChildren(...errorRows(st?.modes ?? []).map(({ mode, cells: [name, ...numbers] }) => {
-      const tr = document.createElement('tr');
-      tr.dataset.mode = mode;
-      const th = document.createElement('th');
-      th.scope = 'row';
-      th.textContent = name;
-      tr.append(th, ...numbers.map((v) => {
-        const td = document.createElement('td');
-        td.textContent = v;
-        return td;
-      }));
-      return tr;
-    }));
+    this.els.errors.replaceChildren(
+      ...errorRows(st?.modes ?? []).map(({ mode, cells: [name, ...numbers] }) => {
+        const tr = document.createElement('tr');
+        tr.dataset.mode = mode;
+        const th = document.createElement('th');
+        th.scope = 'row';
+        th.textContent = name;
+        tr.append(
+          th,
+          ...numbers.map((v) => {
+            const td = document.createElement('td');
+            td.textContent = v;
+            return td;
+          }),
+        );
+        return tr;
+      }),
+    );
     this.els.errorsCaption.textContent = errorsCaption(st);
     this.els.legendMax.textContent = pending(st?.heatMax ?? NaN);
   }
@@ -95,7 +115,10 @@ export class CompareView {
     this.els.heatCaption.textContent = p.difference === 'three' ? '|three.js − ground truth|' : '|split sum − ground truth|';
     const samples = `${st?.groundTruthSamples ?? 0} of ${p.groundTruthSamples} ground-truth samples`;
     const v = this.views;
-    v.label('split', `${label ? `${label}. ` : ''}${scene}. Left of the line at ${p.split}%: ${imageWord(a)}; right: ${imageWord(b)} (${samples}). Arrow keys move the line.`);
+    v.label(
+      'split',
+      `${label ? `${label}. ` : ''}${scene}. Left of the line at ${p.split}%: ${imageWord(a)}; right: ${imageWord(b)} (${samples}). Arrow keys move the line.`,
+    );
     v.label('heat', `Heat map of ${this.els.heatCaption.textContent} over the surface; the brightest colour is ${pending(st?.heatMax ?? NaN)} or more.`);
     v.label('split-sum', `${scene}, shaded by the split sum.`);
     v.label('ground-truth', `${scene}, the Monte Carlo ground truth (${samples}).`);

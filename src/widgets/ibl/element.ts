@@ -48,7 +48,11 @@ export type { ComparisonImages, IblReadout, LutCursorReadout, PixelReadout } fro
 
 /** Parameters that change only how the images are shown, and the views each redraws (all: every one). */
 const DISPLAY_ONLY: Readonly<Partial<Record<IblParamName, readonly ViewKind[] | undefined>>> = {
-  exposure: undefined, toneMapping: undefined, compare: ['split'], split: ['split'], difference: ['heat'],
+  exposure: undefined,
+  toneMapping: undefined,
+  compare: ['split'],
+  split: ['split'],
+  difference: ['heat'],
 };
 
 export class PbrIbl extends PbrElement<IblSchema> {
@@ -75,11 +79,17 @@ export class PbrIbl extends PbrElement<IblSchema> {
     this.frame = this.root.querySelector<HTMLElement>('.frame')!;
     this.status = this.root.querySelector<HTMLElement>('.status')!;
     this.ctx = { params: this.store.values, engine: null, mods: null };
-    this.views = new IblViews(this, this.renderId, this.ctx, () => this.ctx.engine?.contextRestored(), () => {
-      // Off the page for good: its own images go (the page's shared precomputation stays).
-      this.ctx.engine?.dispose();
-      this.ctx.engine = null;
-    });
+    this.views = new IblViews(
+      this,
+      this.renderId,
+      this.ctx,
+      () => this.ctx.engine?.contextRestored(),
+      () => {
+        // Off the page for good: its own images go (the page's shared precomputation stays).
+        this.ctx.engine?.dispose();
+        this.ctx.engine = null;
+      },
+    );
     // In the template's order: the renderer draws (and the engine works) in registration order.
     this.compareView = new CompareView(this.root, this.views, this.ctx);
     this.environmentView = new EnvironmentView(this.root, this.views, this.ctx);
@@ -88,8 +98,16 @@ export class PbrIbl extends PbrElement<IblSchema> {
     this.pickPanel = new PickPanel(this.root, this.ctx);
     this.root.querySelector('.controls')!.replaceChildren(...buildIblPanel(this.store, this.controlsShown, 'ibl'));
     const store = this.store;
-    installSplitLine(this.views.canvas('split'), { get value() { return store.values.split; }, set: (v, source) => store.set('split', v, source) });
-    installPicking((['heat', 'split-sum', 'ground-truth', 'three'] as const).map((k) => this.views.canvas(k)), (px) => this.pickPixel(px));
+    installSplitLine(this.views.canvas('split'), {
+      get value() {
+        return store.values.split;
+      },
+      set: (v, source) => store.set('split', v, source),
+    });
+    installPicking(
+      (['heat', 'split-sum', 'ground-truth', 'three'] as const).map((k) => this.views.canvas(k)),
+      (px) => this.pickPixel(px),
+    );
     installLutCursor(this.lutView.canvas, this.lutView);
     installIrradianceToggle(this.root, this.environmentView.irradianceView, (view) => this.environmentView.showIrradiance(view));
     this.renderAll();
@@ -128,14 +146,17 @@ export class PbrIbl extends PbrElement<IblSchema> {
 
   override connectedCallback(): void {
     super.connectedCallback();
-    void loadModules().then((m) => {
-      this.ctx.mods = m;
-      if (!this.isConnected) return;
-      this.ctx.engine ??= new m.engine.IblEngine({ ...this.store.values }, (scope) => this.onEngineChange(scope));
-      this.views.invalidate('all');
-    }, (e: unknown) => {
-      this.status.textContent = `The IBL pipeline could not load: ${e instanceof Error ? e.message : String(e)}`;
-    });
+    void loadModules().then(
+      (m) => {
+        this.ctx.mods = m;
+        if (!this.isConnected) return;
+        this.ctx.engine ??= new m.engine.IblEngine({ ...this.store.values }, (scope) => this.onEngineChange(scope));
+        this.views.invalidate('all');
+      },
+      (e: unknown) => {
+        this.status.textContent = `The IBL pipeline could not load: ${e instanceof Error ? e.message : String(e)}`;
+      },
+    );
   }
 
   protected override updated(changed: PropertyValues<this>): void {

@@ -20,7 +20,11 @@ export class EnvironmentView {
   irradianceView: IrradianceView = 'sh';
   private readonly legend: HTMLElement;
 
-  constructor(root: ShadowRoot, private readonly views: IblViews, private readonly ctx: IblContext) {
+  constructor(
+    root: ShadowRoot,
+    private readonly views: IblViews,
+    private readonly ctx: IblContext,
+  ) {
     this.legend = root.querySelector<HTMLElement>('.irr-legend')!;
     for (const kind of ['environment', 'irradiance'] as const) {
       views.add(kind, root.querySelector<HTMLCanvasElement>(`canvas[data-view="${kind}"]`)!, (k, f) => this.draw(k, f));
@@ -55,8 +59,10 @@ export class EnvironmentView {
     const info = environmentInfo(this.ctx.params.environment);
     this.views.label('environment', `The environment ${info.label} as a latitude-longitude map: ${info.description}`);
     const irr = IRRADIANCE_WORDS[this.irradianceView];
-    this.views.label('irradiance', this.irradianceView === 'difference'
-      ? `Heat map of the ${irr}.` : `Diffuse irradiance divided by pi, ${irr}, as a latitude-longitude map.`);
+    this.views.label(
+      'irradiance',
+      this.irradianceView === 'difference' ? `Heat map of the ${irr}.` : `Diffuse irradiance divided by pi, ${irr}, as a latitude-longitude map.`,
+    );
     this.legend.hidden = this.irradianceView !== 'difference';
   }
 }

@@ -37,7 +37,11 @@ export class LutView {
   private readonly out: HTMLElement;
   private readonly marker: HTMLElement;
 
-  constructor(root: ShadowRoot, private readonly views: IblViews, private readonly ctx: IblContext) {
+  constructor(
+    root: ShadowRoot,
+    private readonly views: IblViews,
+    private readonly ctx: IblContext,
+  ) {
     this.out = root.querySelector<HTMLElement>('.lut-readout')!;
     this.marker = root.querySelector<HTMLElement>('.lut-cursor')!;
     views.add('lut', root.querySelector<HTMLCanvasElement>('canvas[data-view="lut"]')!, (_, f) => this.draw(f));

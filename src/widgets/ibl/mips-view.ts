@@ -11,7 +11,11 @@ export class MipsView {
   private readonly box: HTMLElement;
   private readonly note: HTMLElement;
 
-  constructor(root: ShadowRoot, views: IblViews, private readonly ctx: IblContext) {
+  constructor(
+    root: ShadowRoot,
+    views: IblViews,
+    private readonly ctx: IblContext,
+  ) {
     this.box = root.querySelector<HTMLElement>('.mips')!;
     this.note = root.querySelector<HTMLElement>('.mips-note')!;
     for (let m = 0; m < PREFILTER_LEVELS; m++) {
@@ -30,7 +34,10 @@ export class MipsView {
   info(): MipInfo[] {
     const samples = this.ctx.params.prefilterSamples;
     return Array.from({ length: PREFILTER_LEVELS }, (_, m) => ({
-      level: m, roughness: levelRoughness(m), size: Math.max(1, ENV_CUBE_SIZE >> m), samples: prefilterSamplesAt(m, samples),
+      level: m,
+      roughness: levelRoughness(m),
+      size: Math.max(1, ENV_CUBE_SIZE >> m),
+      samples: prefilterSamplesAt(m, samples),
     }));
   }
 

@@ -22,8 +22,11 @@ let modules: Promise<IblModules> | null = null;
 /** Import the engine's modules (once per page). */
 export function loadModules(): Promise<IblModules> {
   modules ??= Promise.all([
-    import('../../gl/ibl/engine'), import('../../gl/ibl/display'), import('../../gl/ibl/programs'),
-    import('../../gl/ibl/pipeline'), import('../../gl/ibl/scene'),
+    import('../../gl/ibl/engine'),
+    import('../../gl/ibl/display'),
+    import('../../gl/ibl/programs'),
+    import('../../gl/ibl/pipeline'),
+    import('../../gl/ibl/scene'),
   ]).then(([engine, display, programs, pipeline, scene]) => ({ engine, display, programs, pipeline, scene }));
   return modules;
 }

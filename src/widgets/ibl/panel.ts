@@ -13,15 +13,20 @@ const isSampleParam = (name: string): name is SampleParam => (SAMPLE_PARAMS as r
 /** Build every group's fieldset, keeping each control in `into` (by name) for syncing. */
 export function buildIblPanel(store: ParamStore<IblSchema>, into: Map<IblParamName, Control>, idPrefix: string): HTMLFieldSetElement[] {
   into.clear();
-  return Object.entries(IBL_CONTROL_GROUPS).map(([group, names]) => fieldset(IBL_GROUP_LABELS[group] ?? group, names.map((name) => {
-    const onInput = (value: unknown) => {
-      store.set(name, value, 'control');
-      into.get(name)?.sync(); // a refused value snaps the control back
-    };
-    const control = isSampleParam(name) ? sampleControl(store, name, idPrefix, onInput) : schemaControl(store, name, idPrefix, onInput);
-    into.set(name, control);
-    return control.row;
-  })));
+  return Object.entries(IBL_CONTROL_GROUPS).map(([group, names]) =>
+    fieldset(
+      IBL_GROUP_LABELS[group] ?? group,
+      names.map((name) => {
+        const onInput = (value: unknown) => {
+          store.set(name, value, 'control');
+          into.get(name)?.sync(); // a refused value snaps the control back
+        };
+        const control = isSampleParam(name) ? sampleControl(store, name, idPrefix, onInput) : schemaControl(store, name, idPrefix, onInput);
+        into.set(name, control);
+        return control.row;
+      }),
+    ),
+  );
 }
 
 /** A slider over log2 of a sample count (1, 2, 4, ... max), its value text "128 samples". */

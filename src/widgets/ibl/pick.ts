@@ -25,7 +25,10 @@ export class PickPanel {
   private readonly marker: HTMLElement;
   private readonly lutMarker: HTMLElement;
 
-  constructor(root: ShadowRoot, private readonly ctx: IblContext) {
+  constructor(
+    root: ShadowRoot,
+    private readonly ctx: IblContext,
+  ) {
     this.box = root.querySelector<HTMLElement>('.pick')!;
     this.marker = root.querySelector<HTMLElement>('.pick-marker')!;
     this.lutMarker = root.querySelector<HTMLElement>('.lut-marker')!;
@@ -43,9 +46,15 @@ export class PickPanel {
     const rgb = (a: Float32Array): Vec3 => [a[4 * k]!, a[4 * k + 1]!, a[4 * k + 2]!];
     const exact = splitSum(NdotV, p.roughness, { geometry: p.geometry });
     return {
-      x: at.x, y: at.y, NdotV, roughness: p.roughness,
-      splitSum: rgb(img.splitSum), groundTruth: e.groundTruthAt(k), three: e.targets.threeReady ? rgb(img.three) : null,
-      lut: lutAt(e, NdotV, p.roughness), exact: { scale: exact.scale, bias: exact.bias },
+      x: at.x,
+      y: at.y,
+      NdotV,
+      roughness: p.roughness,
+      splitSum: rgb(img.splitSum),
+      groundTruth: e.groundTruthAt(k),
+      three: e.targets.threeReady ? rgb(img.three) : null,
+      lut: lutAt(e, NdotV, p.roughness),
+      exact: { scale: exact.scale, bias: exact.bias },
       directionMix: p.dominantDirection ? dominantDirectionMix(NdotV, p.roughness, { geometry: p.geometry }) : null,
     };
   }

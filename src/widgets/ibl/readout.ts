@@ -71,9 +71,7 @@ export interface ComparisonImages {
 }
 
 /** The readout from the context and what the views hold (the mips, the pick, the LUT cursor). */
-export function iblReadout(
-  ctx: IblContext, views: { mips: MipInfo[]; pick: PixelReadout | null; lutCursor: LutCursorReadout | null },
-): IblReadout {
+export function iblReadout(ctx: IblContext, views: { mips: MipInfo[]; pick: PixelReadout | null; lutCursor: LutCursorReadout | null }): IblReadout {
   const e = ctx.engine;
   const p = { ...ctx.params };
   const info = environmentInfo(p.environment);
@@ -83,7 +81,12 @@ export function iblReadout(
     environment: { id: info.id, label: info.label, loaded: Boolean(e?.image), error: e?.error ?? null },
     status: e?.status ?? 'starting',
     modes: st ? st.modes.map((m) => ({ ...m })) : [],
-    groundTruth: { samples: st?.groundTruthSamples ?? 0, target: p.groundTruthSamples, stdErrorBound: st?.groundTruthNoise ?? NaN, mean: st?.groundTruthMean ?? NaN },
+    groundTruth: {
+      samples: st?.groundTruthSamples ?? 0,
+      target: p.groundTruthSamples,
+      stdErrorBound: st?.groundTruthNoise ?? NaN,
+      mean: st?.groundTruthMean ?? NaN,
+    },
     pixels: st?.pixels ?? 0,
     heatMax: st?.heatMax ?? 0,
     timings: st ? { ...st.timings, lut: e?.lut?.ms ?? NaN } : {},
@@ -130,12 +133,18 @@ export function statusText(e: IblEngine | null, p: IblParams): string {
   const info = environmentInfo(p.environment);
   const st = e?.state;
   switch (e?.status ?? 'starting') {
-    case 'starting': return 'Starting the IBL pipeline…';
-    case 'loading': return info.kind === 'exr' ? `Decoding ${info.label}…` : `Generating ${info.label}…`;
-    case 'error': return e?.error ?? 'Something went wrong.';
-    case 'precomputing': return `Precomputing ${info.label}: cube map, irradiance, prefiltered mips…`;
-    case 'converging': return `Ground truth: ${st?.groundTruthSamples ?? 0} of ${p.groundTruthSamples} samples per pixel${e?.targets.threeReady ? '' : '; three.js’s PMREM next'}…`;
-    default: return `Ground truth converged: ${st?.groundTruthSamples ?? 0} samples per pixel.`;
+    case 'starting':
+      return 'Starting the IBL pipeline…';
+    case 'loading':
+      return info.kind === 'exr' ? `Decoding ${info.label}…` : `Generating ${info.label}…`;
+    case 'error':
+      return e?.error ?? 'Something went wrong.';
+    case 'precomputing':
+      return `Precomputing ${info.label}: cube map, irradiance, prefiltered mips…`;
+    case 'converging':
+      return `Ground truth: ${st?.groundTruthSamples ?? 0} of ${p.groundTruthSamples} samples per pixel${e?.targets.threeReady ? '' : '; three.js’s PMREM next'}…`;
+    default:
+      return `Ground truth converged: ${st?.groundTruthSamples ?? 0} samples per pixel.`;
   }
 }
 
@@ -155,8 +164,12 @@ const NO_NUMBERS = { rmse: NaN, maxAbsError: NaN, precomputeMs: NaN };
 
 /** The error table's rows: mode, its name, RMSE, max error, precomputation time. */
 export function errorRows(modes: readonly ModeError[]): { mode: string; cells: [string, string, string, string] }[] {
-  const rows: readonly ModeError[] = modes.length ? modes
-    : [{ name: 'split-sum', ...NO_NUMBERS }, { name: 'three-pmrem', ...NO_NUMBERS }];
+  const rows: readonly ModeError[] = modes.length
+    ? modes
+    : [
+        { name: 'split-sum', ...NO_NUMBERS },
+        { name: 'three-pmrem', ...NO_NUMBERS },
+      ];
   return rows.map((m) => ({
     mode: m.name,
     cells: [MODE_NAMES[m.name] ?? m.name, pending(m.rmse), pending(m.maxAbsError), Number.isFinite(m.precomputeMs) ? `${m.precomputeMs.toFixed(0)} ms` : '…'],
@@ -170,8 +183,10 @@ export function pickRows(r: PixelReadout, picked: boolean, alphaSquared: number)
     ['pixel', `${r.x}, ${r.y}${picked ? '' : ' (centre; click a view to pick)'}`],
     ['n·v, roughness', `${r.NdotV.toFixed(3)}, ${r.roughness.toFixed(2)}`],
     ['LUT (scale, bias)', `${four(r.lut.scale)}, ${four(r.lut.bias)} (exact ${four(r.exact.scale)}, ${four(r.exact.bias)})`],
-    ['prefiltered map read along', r.directionMix === null ? 'R (bending off)'
-      : `mix(R, n, t), t = ${r.directionMix.toFixed(3)} (fitted; Filament's α² = ${alphaSquared.toFixed(3)})`],
+    [
+      'prefiltered map read along',
+      r.directionMix === null ? 'R (bending off)' : `mix(R, n, t), t = ${r.directionMix.toFixed(3)} (fitted; Filament's α² = ${alphaSquared.toFixed(3)})`,
+    ],
     ['split sum (r, g, b)', rgbText(r.splitSum)],
     ['ground truth (r, g, b)', rgbText(r.groundTruth)],
     ['three.js (r, g, b)', r.three ? rgbText(r.three) : '…'],

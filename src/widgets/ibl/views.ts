@@ -39,7 +39,11 @@ export type Drawer = (kind: ViewKind, frame: DrawFrame) => void;
 
 /** One canvas as a client of the page renderer. */
 export class ViewClient implements RenderClient {
-  constructor(readonly renderId: string, readonly canvas: HTMLCanvasElement, private readonly paint: (r: WebGLRenderer, w: number, h: number) => void) {}
+  constructor(
+    readonly renderId: string,
+    readonly canvas: HTMLCanvasElement,
+    private readonly paint: (r: WebGLRenderer, w: number, h: number) => void,
+  ) {}
   draw(renderer: WebGLRenderer, width: number, height: number): void {
     this.paint(renderer, width, height);
   }

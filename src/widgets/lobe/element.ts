@@ -250,13 +250,15 @@ export class PbrLobe extends PbrElement<LobeSchema> {
   }
 
   private renderLegend(plot: LobePlot): void {
-    this.els.legend.replaceChildren(...legendItems(plot).map(([cls, text]) => {
-      const li = document.createElement('li');
-      const sw = svgEl('svg', { viewBox: '0 0 30 10', 'aria-hidden': 'true' });
-      svgEl('line', { x1: 0, y1: 5, x2: 30, y2: 5, class: `curve ${cls}` }, sw);
-      li.append(sw, document.createTextNode(text));
-      return li;
-    }));
+    this.els.legend.replaceChildren(
+      ...legendItems(plot).map(([cls, text]) => {
+        const li = document.createElement('li');
+        const sw = svgEl('svg', { viewBox: '0 0 30 10', 'aria-hidden': 'true' });
+        svgEl('line', { x1: 0, y1: 5, x2: 30, y2: 5, class: `curve ${cls}` }, sw);
+        li.append(sw, document.createTextNode(text));
+        return li;
+      }),
+    );
   }
 
   // ---- the DOM parts -------------------------------------------------------------------------

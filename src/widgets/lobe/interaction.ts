@@ -51,9 +51,18 @@ export function installThetaPointer(overlay: SVGSVGElement, handle: SVGCircleEle
   const targets: SVGElement[] = [handle, hit];
   for (const el of targets) {
     el.addEventListener('pointerdown', start);
-    el.addEventListener('pointermove', (e) => { if (dragging === e.pointerId) toTheta(e); });
-    el.addEventListener('pointerup', (e) => { if (dragging === e.pointerId) { toTheta(e); dragging = null; } });
-    el.addEventListener('pointercancel', () => { dragging = null; });
+    el.addEventListener('pointermove', (e) => {
+      if (dragging === e.pointerId) toTheta(e);
+    });
+    el.addEventListener('pointerup', (e) => {
+      if (dragging === e.pointerId) {
+        toTheta(e);
+        dragging = null;
+      }
+    });
+    el.addEventListener('pointercancel', () => {
+      dragging = null;
+    });
   }
 }
 
@@ -97,7 +106,9 @@ export function installOrbitPointer(canvas: HTMLCanvasElement, target: OrbitTarg
     // Dragging right turns the lobe right (the camera moves left); dragging down looks from higher up.
     target.orbit(-dx * ORBIT_DRAG_DEG_PER_PX, dy * ORBIT_DRAG_DEG_PER_PX);
   });
-  const end = (e: PointerEvent) => { if (drag && e.pointerId === drag.id) drag = null; };
+  const end = (e: PointerEvent) => {
+    if (drag && e.pointerId === drag.id) drag = null;
+  };
   canvas.addEventListener('pointerup', end);
   canvas.addEventListener('pointercancel', end);
 }

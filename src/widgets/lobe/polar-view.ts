@@ -24,7 +24,12 @@ export class PolarLobeView implements LobeView {
   private readonly title: SVGTitleElement;
   private readonly desc: SVGDescElement;
   private readonly g: {
-    grid: SVGGElement; arcs: SVGGElement; axis: SVGGElement; curves: SVGGElement; rays: SVGGElement; labels: SVGGElement;
+    grid: SVGGElement;
+    arcs: SVGGElement;
+    axis: SVGGElement;
+    curves: SVGGElement;
+    rays: SVGGElement;
+    labels: SVGGElement;
   };
   private readonly curve: Record<CurveName, SVGPathElement>;
   private readonly handle: SVGCircleElement;
@@ -58,11 +63,20 @@ export class PolarLobeView implements LobeView {
     this.overlay = svgEl('svg', { class: 'overlay', viewBox }, host);
     const og = svgEl('g', { transform: `translate(${F.cx},${F.cy})` }, this.overlay);
     this.hit = svgEl('line', { class: 'hit', x1: 0, y1: 0 }, og);
-    this.handle = svgEl('circle', {
-      class: 'handle', r: 9, tabindex: 0, role: 'slider',
-      'aria-label': 'View direction v: angle from the normal',
-      'aria-valuemin': 0, 'aria-valuemax': MAX_VIEW_ANGLE_DEG, 'aria-orientation': 'horizontal',
-    }, og);
+    this.handle = svgEl(
+      'circle',
+      {
+        class: 'handle',
+        r: 9,
+        tabindex: 0,
+        role: 'slider',
+        'aria-label': 'View direction v: angle from the normal',
+        'aria-valuemin': 0,
+        'aria-valuemax': MAX_VIEW_ANGLE_DEG,
+        'aria-orientation': 'horizontal',
+      },
+      og,
+    );
     installThetaPointer(this.overlay, this.handle, this.hit, input);
     installThetaKeys(this.handle, input);
   }
@@ -88,7 +102,16 @@ export class PolarLobeView implements LobeView {
     for (const t of angleTicks(F.radius)) {
       svgEl('line', { x1: 0, y1: 0, x2: t.x, y2: t.y, class: t.deg === 0 ? 'normal-spoke' : '' }, this.g.grid);
       if (t.label) {
-        svgText(t.label.text, { x: t.label.x, y: t.label.y, 'text-anchor': t.deg < 0 ? 'end' : t.deg > 0 ? 'start' : 'middle', 'dominant-baseline': t.deg === 0 ? 'auto' : 'middle' }, this.g.grid);
+        svgText(
+          t.label.text,
+          {
+            x: t.label.x,
+            y: t.label.y,
+            'text-anchor': t.deg < 0 ? 'end' : t.deg > 0 ? 'start' : 'middle',
+            'dominant-baseline': t.deg === 0 ? 'auto' : 'middle',
+          },
+          this.g.grid,
+        );
       }
     }
     svgEl('line', { class: 'surface', x1: -F.radius - 12, y1: 0, x2: F.radius + 12, y2: 0 }, this.g.axis);

@@ -79,7 +79,8 @@ export function polarText(plot: LobePlot, state: LobeViewState): { title: string
     `The total peaks at ${r.main.peak.angle.toFixed(1)}° with ${sig(r.main.peak.value)} per steradian; the mirror direction${r.phi === 0 ? '' : ' (projected)'} is at ${r.mirror.toFixed(1)}°, the specular peak ${signed(r.main.offSpecular)}° from it.`,
   ];
   if (r.main.directionalAlbedo !== null) sentences.push(`Directional albedo E(n·v) = ${r.main.directionalAlbedo.toFixed(3)}.`);
-  if (r.compare) sentences.push(`Compared with ${r.compare.model}: its total peaks at ${r.compare.peak.angle.toFixed(1)}° with ${sig(r.compare.peak.value)} per steradian.`);
+  if (r.compare)
+    sentences.push(`Compared with ${r.compare.model}: its total peaks at ${r.compare.peak.angle.toFixed(1)}° with ${sig(r.compare.peak.value)} per steradian.`);
   if (state.pickedLight !== null) sentences.push(`The picked light direction is at ${(state.pickedLight * RAD_TO_DEG).toFixed(1)}°.`);
   return { title: `BRDF lobe: ${quantityWords(r.quantity)} ${where}, ${r.main.model}`, desc: sentences.join(' ') };
 }
@@ -92,8 +93,10 @@ export function view3dLabel(plot: LobePlot, state: LobeViewState, mesh: LobeMesh
   const where = Number.isNaN(inPlane)
     ? `${(Math.acos(Math.min(1, d[2])) * RAD_TO_DEG).toFixed(0)}° from the normal at azimuth ${(Math.atan2(d[1], d[0]) * RAD_TO_DEG).toFixed(0)}°`
     : `${(inPlane * RAD_TO_DEG).toFixed(0)}° from the normal in the plane of incidence`;
-  return `3D BRDF lobe: ${quantityWords(r.quantity)} over the hemisphere, ${state.scale} scale, coloured by value, ${r.main.model}; ` +
+  return (
+    `3D BRDF lobe: ${quantityWords(r.quantity)} over the hemisphere, ${state.scale} scale, coloured by value, ${r.main.model}; ` +
     `roughness ${r.roughness.toFixed(2)}, metallic ${r.metallic.toFixed(2)}, view angle ${r.theta.toFixed(1)}°; ` +
     `peak toward ${where} with ${sig(mesh.peak.value)} per steradian; arrows show n, v and the mirror direction; ` +
-    `camera azimuth ${camera.azimuth.toFixed(0)}°, elevation ${camera.elevation.toFixed(0)}°.`;
+    `camera azimuth ${camera.azimuth.toFixed(0)}°, elevation ${camera.elevation.toFixed(0)}°.`
+  );
 }

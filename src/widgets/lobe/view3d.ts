@@ -35,7 +35,7 @@ export interface Lobe3dState {
 
 /** Wrap an angle in degrees into [-180, 180). */
 function wrapAzimuth(deg: number): number {
-  return (((deg + 180) % 360) + 360) % 360 - 180;
+  return ((((deg + 180) % 360) + 360) % 360) - 180;
 }
 
 export class Lobe3dView implements LobeView, RenderClient, OrbitTarget {
@@ -53,7 +53,10 @@ export class Lobe3dView implements LobeView, RenderClient, OrbitTarget {
   private releaseTimer: ReturnType<typeof setTimeout> | undefined;
 
   /** `host` holds the canvas; `ownerId` gives the element's renderId. */
-  constructor(private readonly host: HTMLElement, private readonly ownerId: () => string) {
+  constructor(
+    private readonly host: HTMLElement,
+    private readonly ownerId: () => string,
+  ) {
     this.canvas = host.querySelector('canvas')!;
     installOrbitPointer(this.canvas, this);
     installOrbitKeys(this.canvas, this);

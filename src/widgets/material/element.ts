@@ -18,8 +18,16 @@ import { MaterialView } from '../../gl/material/view';
 import { materialFromParams, uniformsFromParams, variantFromParams, type DebugView } from '../../gl/material/params';
 import { hexToLinear } from '../../color/srgb';
 import {
-  CONTROL_GROUPS, DEFAULT_CONTROLS, GROUP_LABELS, LINKABLE_TERMS, MATERIAL_SCHEMA, TERM_NAMES,
-  type LinkableTerm, type MaterialParamName, type MaterialParams, type MaterialSchema,
+  CONTROL_GROUPS,
+  DEFAULT_CONTROLS,
+  GROUP_LABELS,
+  LINKABLE_TERMS,
+  MATERIAL_SCHEMA,
+  TERM_NAMES,
+  type LinkableTerm,
+  type MaterialParamName,
+  type MaterialParams,
+  type MaterialSchema,
 } from '../../state/material';
 import type { ChangeSource, ParamChange } from '../../state/schema';
 import { PbrElement, defineWidget } from '../base/element';
@@ -52,7 +60,11 @@ export class PbrMaterial extends PbrElement<MaterialSchema> implements RenderCli
   private readonly scene3d = new MaterialView();
   private readonly renderer = new RendererHandle(this, this);
   private readonly els: {
-    marker: HTMLElement; badge: HTMLElement; status: HTMLElement; controls: HTMLElement; pick: HTMLElement;
+    marker: HTMLElement;
+    badge: HTMLElement;
+    status: HTMLElement;
+    controls: HTMLElement;
+    pick: HTMLElement;
   };
   private readonly controlsShown = new Map<MaterialParamName, Control>();
   private readonly picker = new PickEvaluator();
@@ -134,7 +146,7 @@ export class PbrMaterial extends PbrElement<MaterialSchema> implements RenderCli
   /** InteractionTarget: move the key light or orbit the camera by whole degrees. */
   moveBy(mode: DragMode, dAzimuth: number, dElevation: number, source: ChangeSource): void {
     const p = this.store.values;
-    const [az, el] = mode === 'light' ? ['lightAzimuth', 'lightElevation'] as const : ['cameraAzimuth', 'cameraElevation'] as const;
+    const [az, el] = mode === 'light' ? (['lightAzimuth', 'lightElevation'] as const) : (['cameraAzimuth', 'cameraElevation'] as const);
     this.store.set(az, wrapDegrees(p[az] + dAzimuth), source);
     const spec = MATERIAL_SCHEMA[el];
     this.store.set(el, Math.min(spec.max, Math.max(spec.min, p[el] + dElevation)), source);
@@ -202,9 +214,10 @@ export class PbrMaterial extends PbrElement<MaterialSchema> implements RenderCli
       badge.hidden = true;
       return;
     }
-    this.els.status.textContent = t === 'denominator'
-      ? 'The denominator 4 (n·l)(n·v) has no picture of its own: it rescales the specular term (see its value in the picked point).'
-      : `Showing ${TERM_NAMES[t]}, alone (from the equation).`;
+    this.els.status.textContent =
+      t === 'denominator'
+        ? 'The denominator 4 (n·l)(n·v) has no picture of its own: it rescales the specular term (see its value in the picked point).'
+        : `Showing ${TERM_NAMES[t]}, alone (from the equation).`;
     badge.textContent = t === 'denominator' ? '4 (n·l)(n·v)' : `${t} alone`;
     badge.hidden = false;
   }
@@ -234,7 +247,12 @@ export class PbrMaterial extends PbrElement<MaterialSchema> implements RenderCli
       return;
     }
     const panel = buildControlPanel(this.store, CONTROL_GROUPS, GROUP_LABELS, selection.names, this.controlsShown);
-    host.replaceChildren(...panel, dragModeControl(this.dragMode, (mode) => { this.dragMode = mode; }));
+    host.replaceChildren(
+      ...panel,
+      dragModeControl(this.dragMode, (mode) => {
+        this.dragMode = mode;
+      }),
+    );
   }
 }
 

@@ -75,18 +75,29 @@ export function installKeyboard(canvas: HTMLCanvasElement, target: InteractionTa
     const step = KEY_STEP_DEG * (mode === 'light' ? 1 : -1);
     let handled = true;
     switch (e.key) {
-      case 'ArrowLeft': target.moveBy(mode, -step, 0, 'keyboard'); break;
-      case 'ArrowRight': target.moveBy(mode, step, 0, 'keyboard'); break;
-      case 'ArrowUp': target.moveBy(mode, 0, step, 'keyboard'); break;
-      case 'ArrowDown': target.moveBy(mode, 0, -step, 'keyboard'); break;
+      case 'ArrowLeft':
+        target.moveBy(mode, -step, 0, 'keyboard');
+        break;
+      case 'ArrowRight':
+        target.moveBy(mode, step, 0, 'keyboard');
+        break;
+      case 'ArrowUp':
+        target.moveBy(mode, 0, step, 'keyboard');
+        break;
+      case 'ArrowDown':
+        target.moveBy(mode, 0, -step, 'keyboard');
+        break;
       case 'Enter':
       case ' ': {
         const r = canvas.getBoundingClientRect();
         target.pickAt(r.width / 2, r.height / 2);
         break;
       }
-      case 'Escape': target.clearPick('Pick cleared.'); break;
-      default: handled = false;
+      case 'Escape':
+        target.clearPick('Pick cleared.');
+        break;
+      default:
+        handled = false;
     }
     if (handled) e.preventDefault();
   });
@@ -107,7 +118,9 @@ export function dragModeControl(current: DragMode, onChange: (mode: DragMode) =>
     input.id = id;
     input.value = mode;
     input.checked = current === mode;
-    input.addEventListener('change', () => { if (input.checked) onChange(mode); });
+    input.addEventListener('change', () => {
+      if (input.checked) onChange(mode);
+    });
     const label = document.createElement('label');
     label.htmlFor = id;
     label.textContent = mode === 'light' ? 'the light' : 'the camera (or Shift+drag)';

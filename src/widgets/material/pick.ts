@@ -50,8 +50,14 @@ export interface PickHit {
 /** The switches, mistakes and precision the picture is drawn with (the same variant parameters). */
 export function lessonSwitches(p: MaterialParams): LessonSwitches {
   return {
-    termD: p.termD, termG: p.termG, termF: p.termF, termDiffuse: p.termDiffuse, termSpecular: p.termSpecular,
-    mistakeLinearRoughness: p.mistakeLinearRoughness, mistakeNoFresnel: p.mistakeNoFresnel, mistakeZeroF0: p.mistakeZeroF0,
+    termD: p.termD,
+    termG: p.termG,
+    termF: p.termF,
+    termDiffuse: p.termDiffuse,
+    termSpecular: p.termSpecular,
+    mistakeLinearRoughness: p.mistakeLinearRoughness,
+    mistakeNoFresnel: p.mistakeNoFresnel,
+    mistakeZeroF0: p.mistakeZeroF0,
     precision: p.precision,
   };
 }
@@ -88,10 +94,24 @@ export class PickEvaluator {
   }
 
   private reflectance(
-    brdf: (toLight: Vec3) => BrdfValue, material: Material, model: ResolvedModel, shading: PickDetail['shading'], switches: LessonSwitches,
-    n: Vec3, v: Vec3,
+    brdf: (toLight: Vec3) => BrdfValue,
+    material: Material,
+    model: ResolvedModel,
+    shading: PickDetail['shading'],
+    switches: LessonSwitches,
+    n: Vec3,
+    v: Vec3,
   ): Vec3 {
-    const key: unknown[] = [shading, ...material.albedo, material.metallic, material.roughness, ...Object.values(model), ...Object.values(switches), ...n, ...v];
+    const key: unknown[] = [
+      shading,
+      ...material.albedo,
+      material.metallic,
+      material.roughness,
+      ...Object.values(model),
+      ...Object.values(switches),
+      ...n,
+      ...v,
+    ];
     const cached = this.cache;
     if (cached && cached.key.length === key.length && cached.key.every((k, i) => Object.is(k, key[i]))) {
       return [...cached.value];
@@ -117,7 +137,11 @@ const rgb = (v: Vec3) => v.map(fmt).join(', ');
 
 /** The rows of the picked-point table: label, value, and the equation term the row is. */
 function pickRows(d: PickDetail): [string, string, LinkableTerm?][] {
-  const rows: [string, string, LinkableTerm?][] = [['n', vec(d.n)], ['v', vec(d.v)], ['l', vec(d.l)]];
+  const rows: [string, string, LinkableTerm?][] = [
+    ['n', vec(d.n)],
+    ['v', vec(d.v)],
+    ['l', vec(d.l)],
+  ];
   const t = d.terms;
   if (t && d.shading === 'blinn-phong') {
     rows.push(

@@ -35,12 +35,12 @@ function lightWords(p: MaterialParams): string {
 /** The canvas's text alternative: follows every parameter that changes the picture. */
 export function textAlternative(p: MaterialParams, view: DebugView, linked: LinkableTerm | null): string {
   const S = MATERIAL_SCHEMA;
-  const off = (['termD', 'termG', 'termF', 'termDiffuse', 'termSpecular'] as const)
-    .filter((k) => !p[k]).map((k) => S[k].label);
+  const off = (['termD', 'termG', 'termF', 'termDiffuse', 'termSpecular'] as const).filter((k) => !p[k]).map((k) => S[k].label);
   const parts = [
     `${p.surface === 'plane' ? 'Plane' : 'Sphere'}: albedo ${p.albedo}, metallic ${p.metallic.toFixed(2)}, roughness ${p.roughness.toFixed(2)}`,
     `${lightWords(p)}${p.lights > 1 ? ` plus ${p.lights - 1} dimmer light${p.lights > 2 ? 's' : ''}` : ''}, ${formatValue(S.lightIntensity, p.lightIntensity)}`,
-    p.shading === 'blinn-phong' ? 'Blinn-Phong shading'
+    p.shading === 'blinn-phong'
+      ? 'Blinn-Phong shading'
       : `${S.geometry.options.find((o) => o.value === p.geometry)?.label}, ${p.fresnel} Fresnel, ${p.diffuse} diffuse${p.multiScatter ? ', multiple scattering' : ''}`,
   ];
   if (view !== 'none') parts.push(`showing ${view} alone${linked ? ' (from the equation)' : ''}`);

@@ -11,7 +11,11 @@ export async function openIbl(page: Page, params: Record<string, string | number
 
 /** Wait until the ground truth has converged and the page's renderer is idle. */
 export async function waitConverged(page: Page, selector = '#ibl', timeout = 170_000): Promise<IblReadout> {
-  await page.waitForFunction((sel) => (document.querySelector(sel) as HTMLElement & { readout: IblReadout } | null)?.readout.status === 'converged', selector, { timeout });
+  await page.waitForFunction(
+    (sel) => (document.querySelector(sel) as (HTMLElement & { readout: IblReadout }) | null)?.readout.status === 'converged',
+    selector,
+    { timeout },
+  );
   await page.evaluate(() => window.__pbrRenderer!.idle());
   return readout(page, selector);
 }

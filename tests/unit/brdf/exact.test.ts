@@ -5,11 +5,38 @@
 import { describe, expect, test } from 'vitest';
 import type { Vec3 } from '../../../src/brdf/index';
 import {
-  GEOMETRY_MODELS, evaluateBrdf, F_Dielectric, F_Schlick, splitSum, splitSumMonteCarlo, alphaFromRoughness,
-  Lambda_GGX, energyTable, lookupEnergy, lookupEnergyLost, directionalAlbedo, specularF0,
-  sampleUniformHemisphere, pdfUniformHemisphere, sampleCosineHemisphere, pdfCosineHemisphere, sampleGGX_NDF, pdfGGX_NDF,
-  sampleGGX_VNDF, pdfGGX_VNDF, hammersley, splitSumTable, tableNdotV, tableRoughness, MIN_ROUGHNESS,
-  shininessFromRoughness, BlinnPhong, energyMu, splitSumClipped, dominantDirectionMix, dfgLookup,
+  GEOMETRY_MODELS,
+  evaluateBrdf,
+  F_Dielectric,
+  F_Schlick,
+  splitSum,
+  splitSumMonteCarlo,
+  alphaFromRoughness,
+  Lambda_GGX,
+  energyTable,
+  lookupEnergy,
+  lookupEnergyLost,
+  directionalAlbedo,
+  specularF0,
+  sampleUniformHemisphere,
+  pdfUniformHemisphere,
+  sampleCosineHemisphere,
+  pdfCosineHemisphere,
+  sampleGGX_NDF,
+  pdfGGX_NDF,
+  sampleGGX_VNDF,
+  pdfGGX_VNDF,
+  hammersley,
+  splitSumTable,
+  tableNdotV,
+  tableRoughness,
+  MIN_ROUGHNESS,
+  shininessFromRoughness,
+  BlinnPhong,
+  energyMu,
+  splitSumClipped,
+  dominantDirectionMix,
+  dfgLookup,
 } from '../../../src/brdf/index';
 import { visibleRayEnd } from '../../../src/brdf/integrate/splitSum';
 import { SPLIT_SUM_HORIZON_STEPS } from '../../../src/brdf/constants';
@@ -38,7 +65,8 @@ describe('closed forms', () => {
     for (let i = 0; i < 3000; i++) {
       const r = Math.max(0.01, rand());
       const alpha = alphaFromRoughness(r);
-      const v = randomUpper(rand, 1e-3), l = randomUpper(rand, 1e-3);
+      const v = randomUpper(rand, 1e-3),
+        l = randomUpper(rand, 1e-3);
       const h = normalize3([v[0] + l[0], v[1] + l[1], v[2] + l[2]]);
       const f = evaluateBrdf({ ...WHITE_METAL, roughness: r }, N, v, l, { geometry }).specular[0];
       const expected = (textbookD(h[2], alpha) * closedG[geometry]!(v[2], l[2], alpha)) / (4 * v[2] * l[2]);
@@ -49,7 +77,8 @@ describe('closed forms', () => {
   test('smith-separable matches an independent path tracer GGX to 1e-5 relative, grazing included', () => {
     for (let i = 0; i < 5000; i++) {
       const r = Math.max(0.01, rand());
-      const v = randomUpper(rand, 1e-5), l = randomUpper(rand, 1e-5);
+      const v = randomUpper(rand, 1e-5),
+        l = randomUpper(rand, 1e-5);
       const f = evaluateBrdf({ ...WHITE_METAL, roughness: r }, N, v, l, { geometry: 'smith-separable' }).specular[0];
       expect(relErr(f, pathTracerGGX(v, l, alphaFromRoughness(r)))).toBeLessThan(1e-5);
     }
@@ -57,7 +86,8 @@ describe('closed forms', () => {
 
   test('Lambda from cosines equals Lambda from tan^2 (Heitz 2014 eq. 72)', () => {
     for (let i = 0; i < 1000; i++) {
-      const mu = 1e-4 + rand() * (1 - 1e-4), a = alphaFromRoughness(rand());
+      const mu = 1e-4 + rand() * (1 - 1e-4),
+        a = alphaFromRoughness(rand());
       expect(relErr(Lambda_GGX(mu, a) + 1, lambdaTan(mu, a) + 1)).toBeLessThan(1e-12);
     }
   });
@@ -81,24 +111,32 @@ describe('Fresnel', () => {
   });
   test('exact Fresnel within 1e-6 of the angle form of the Fresnel equations (Born and Wolf 1.5.2)', () => {
     // R_s = (sin(ti - tt) / sin(ti + tt))^2, R_p = (tan(ti - tt) / tan(ti + tt))^2, averaged.
-    for (const eta of [1.33, 1.5, 2.4, 0.67]) for (let i = 1; i < 200; i++) {
-      const ti = (i / 200) * (Math.PI / 2);
-      const st = Math.sin(ti) / eta;
-      const expected = st >= 1 ? 1 : (() => {
-        const tt = Math.asin(st);
-        const rs = (Math.sin(ti - tt) / Math.sin(ti + tt)) ** 2;
-        const rp = (Math.tan(ti - tt) / Math.tan(ti + tt)) ** 2;
-        return (rs + rp) / 2;
-      })();
-      expect(Math.abs(F_Dielectric(Math.cos(ti), eta) - expected)).toBeLessThan(1e-6);
-    }
+    for (const eta of [1.33, 1.5, 2.4, 0.67])
+      for (let i = 1; i < 200; i++) {
+        const ti = (i / 200) * (Math.PI / 2);
+        const st = Math.sin(ti) / eta;
+        const expected =
+          st >= 1
+            ? 1
+            : (() => {
+                const tt = Math.asin(st);
+                const rs = (Math.sin(ti - tt) / Math.sin(ti + tt)) ** 2;
+                const rp = (Math.tan(ti - tt) / Math.tan(ti + tt)) ** 2;
+                return (rs + rp) / 2;
+              })();
+        expect(Math.abs(F_Dielectric(Math.cos(ti), eta) - expected)).toBeLessThan(1e-6);
+      }
   });
   test('Schlick vs exact for eta = 1.5: within the known bound (about +0.036 near 85 deg)', () => {
-    let worst = 0, at = 0;
+    let worst = 0,
+      at = 0;
     for (let i = 0; i <= 9000; i++) {
       const t = (i / 9000) * (Math.PI / 2);
       const d = F_Schlick(Math.cos(t), 0.04) - F_Dielectric(Math.cos(t), 1.5);
-      if (Math.abs(d) > Math.abs(worst)) { worst = d; at = (t * 180) / Math.PI; }
+      if (Math.abs(d) > Math.abs(worst)) {
+        worst = d;
+        at = (t * 180) / Math.PI;
+      }
     }
     expect(worst).toBeGreaterThan(0.03);
     expect(worst).toBeLessThan(0.04);
@@ -113,31 +151,42 @@ describe('split-sum against high-precision integration', () => {
     // horizon in closed form, 128 phi x clustered Clenshaw-Curtis) agrees with src's
     // directionalReflectance at 4x its resolution to ~1e-8 on these points, so 1e-4 tests
     // splitSum, not the integrator.
-    for (const r of [0.01, 0.1, 0.4, 1]) for (const mu of [0.01, 0.1, 0.5, 1]) {
-      const alpha = alphaFromRoughness(r);
-      const v = dir(mu, 0);
-      const F0 = 0.5; // scale + bias recovered from two F0 values: F0 = 1 and F0 = 0
-      const withF = (f0: number) => albedoByHalfVectors((vv, l) => {
-        const h = normalize3([vv[0] + l[0], vv[1] + l[1], vv[2] + l[2]]);
-        const white = evaluateBrdf({ ...WHITE_METAL, roughness: r }, N, vv, l, { geometry }).specular[0];
-        return white * F_Schlick(vv[0] * h[0] + vv[1] * h[1] + vv[2] * h[2], f0);
-      }, v, alpha, 128);
-      const bias = withF(0), total = withF(1);
-      const s = splitSum(mu, r, { geometry });
-      expect(Math.abs(s.bias - bias)).toBeLessThan(1e-4);
-      expect(Math.abs(s.scale - (total - bias))).toBeLessThan(1e-4);
-      expect(Math.abs(s.scale * F0 + s.bias - withF(F0))).toBeLessThan(1e-4);
-    }
+    for (const r of [0.01, 0.1, 0.4, 1])
+      for (const mu of [0.01, 0.1, 0.5, 1]) {
+        const alpha = alphaFromRoughness(r);
+        const v = dir(mu, 0);
+        const F0 = 0.5; // scale + bias recovered from two F0 values: F0 = 1 and F0 = 0
+        const withF = (f0: number) =>
+          albedoByHalfVectors(
+            (vv, l) => {
+              const h = normalize3([vv[0] + l[0], vv[1] + l[1], vv[2] + l[2]]);
+              const white = evaluateBrdf({ ...WHITE_METAL, roughness: r }, N, vv, l, { geometry }).specular[0];
+              return white * F_Schlick(vv[0] * h[0] + vv[1] * h[1] + vv[2] * h[2], f0);
+            },
+            v,
+            alpha,
+            128,
+          );
+        const bias = withF(0),
+          total = withF(1);
+        const s = splitSum(mu, r, { geometry });
+        expect(Math.abs(s.bias - bias)).toBeLessThan(1e-4);
+        expect(Math.abs(s.scale - (total - bias))).toBeLessThan(1e-4);
+        expect(Math.abs(s.scale * F0 + s.bias - withF(F0))).toBeLessThan(1e-4);
+      }
   });
 
   test('VNDF Monte Carlo beats NDF Monte Carlo at equal samples (Heitz 2018)', () => {
-    let ndf = 0, vndf = 0;
-    for (const r of [0.2, 0.5, 0.8]) for (const mu of [0.05, 0.3, 0.8]) {
-      const exact = splitSum(mu, r);
-      const a = splitSumMonteCarlo(mu, r, 256, 'ndf'), b = splitSumMonteCarlo(mu, r, 256, 'vndf');
-      ndf = Math.max(ndf, Math.abs(a.scale - exact.scale) + Math.abs(a.bias - exact.bias));
-      vndf = Math.max(vndf, Math.abs(b.scale - exact.scale) + Math.abs(b.bias - exact.bias));
-    }
+    let ndf = 0,
+      vndf = 0;
+    for (const r of [0.2, 0.5, 0.8])
+      for (const mu of [0.05, 0.3, 0.8]) {
+        const exact = splitSum(mu, r);
+        const a = splitSumMonteCarlo(mu, r, 256, 'ndf'),
+          b = splitSumMonteCarlo(mu, r, 256, 'vndf');
+        ndf = Math.max(ndf, Math.abs(a.scale - exact.scale) + Math.abs(a.bias - exact.bias));
+        vndf = Math.max(vndf, Math.abs(b.scale - exact.scale) + Math.abs(b.bias - exact.bias));
+      }
     expect(vndf).toBeLessThan(ndf);
   });
 
@@ -150,22 +199,23 @@ describe('split-sum against high-precision integration', () => {
       return 2 * (v[0] * h[0] + v[2] * h[2]) * h[2] - v[2];
     };
     let rays = 0;
-    for (const mu of [1e-4, 0.01, 0.1, 0.3, 0.5, 0.8, 0.97, 1]) for (const r of [0.01, 0.05, 0.2, 0.5, 0.8, 1]) {
-      const v: Vec3 = [Math.sqrt(1 - mu * mu), 0, mu];
-      const alpha = alphaFromRoughness(r);
-      for (let j = 0; j < 24; j++) {
-        const u2 = (j + 0.5) / 24;
-        expect(nl(v, 0, u2, alpha)).toBeGreaterThan(0);
-        let crossings = 0;
-        for (let k = 1; k <= 200; k++) if ((nl(v, (k - 1) / 200, u2, alpha) > 0) !== (nl(v, k / 200, u2, alpha) > 0)) crossings++;
-        expect(crossings, `n.v ${mu}, r ${r}, u2 ${u2}`).toBeLessThanOrEqual(1);
-        const end = visibleRayEnd(v, u2, alpha);
-        // Bisection: the end is within one step (2^-SPLIT_SUM_HORIZON_STEPS) of the crossing.
-        if (end < 1) expect(nl(v, Math.max(0, end - 2 ** -SPLIT_SUM_HORIZON_STEPS), u2, alpha)).toBeGreaterThan(0);
-        if (end < 1) expect(nl(v, Math.min(1, end + 2 ** -SPLIT_SUM_HORIZON_STEPS), u2, alpha)).toBeLessThanOrEqual(0);
-        rays++;
+    for (const mu of [1e-4, 0.01, 0.1, 0.3, 0.5, 0.8, 0.97, 1])
+      for (const r of [0.01, 0.05, 0.2, 0.5, 0.8, 1]) {
+        const v: Vec3 = [Math.sqrt(1 - mu * mu), 0, mu];
+        const alpha = alphaFromRoughness(r);
+        for (let j = 0; j < 24; j++) {
+          const u2 = (j + 0.5) / 24;
+          expect(nl(v, 0, u2, alpha)).toBeGreaterThan(0);
+          let crossings = 0;
+          for (let k = 1; k <= 200; k++) if (nl(v, (k - 1) / 200, u2, alpha) > 0 !== nl(v, k / 200, u2, alpha) > 0) crossings++;
+          expect(crossings, `n.v ${mu}, r ${r}, u2 ${u2}`).toBeLessThanOrEqual(1);
+          const end = visibleRayEnd(v, u2, alpha);
+          // Bisection: the end is within one step (2^-SPLIT_SUM_HORIZON_STEPS) of the crossing.
+          if (end < 1) expect(nl(v, Math.max(0, end - 2 ** -SPLIT_SUM_HORIZON_STEPS), u2, alpha)).toBeGreaterThan(0);
+          if (end < 1) expect(nl(v, Math.min(1, end + 2 ** -SPLIT_SUM_HORIZON_STEPS), u2, alpha)).toBeLessThanOrEqual(0);
+          rays++;
+        }
       }
-    }
     expect(rays).toBe(8 * 6 * 24);
   });
 
@@ -175,12 +225,14 @@ describe('split-sum against high-precision integration', () => {
   test.each(GEOMETRY_MODELS)('%s: the clipped VNDF product rule is within 2e-3 of the quadrature at 256 points, and converges', (geometry) => {
     const worst = (samples: number) => {
       let max = 0;
-      for (let i = 0; i < 12; i++) for (let j = 0; j < 12; j++) {
-        const mu = tableNdotV(i, 12), r = tableRoughness(j, 12);
-        const exact = splitSum(mu, r, { geometry });
-        const c = splitSumClipped(mu, r, samples, { geometry });
-        max = Math.max(max, Math.abs(c.scale - exact.scale), Math.abs(c.bias - exact.bias));
-      }
+      for (let i = 0; i < 12; i++)
+        for (let j = 0; j < 12; j++) {
+          const mu = tableNdotV(i, 12),
+            r = tableRoughness(j, 12);
+          const exact = splitSum(mu, r, { geometry });
+          const c = splitSumClipped(mu, r, samples, { geometry });
+          max = Math.max(max, Math.abs(c.scale - exact.scale), Math.abs(c.bias - exact.bias));
+        }
       return max;
     };
     const [e64, e256, e1024] = [worst(64), worst(256), worst(1024)];
@@ -189,12 +241,14 @@ describe('split-sum against high-precision integration', () => {
     expect(e256).toBeLessThan(e64);
     // ... and beats Hammersley VNDF at the same cost.
     let hammersleyWorst = 0;
-    for (let i = 0; i < 12; i++) for (let j = 0; j < 12; j++) {
-      const mu = tableNdotV(i, 12), r = tableRoughness(j, 12);
-      const exact = splitSum(mu, r, { geometry });
-      const m = splitSumMonteCarlo(mu, r, 256, 'vndf', { geometry });
-      hammersleyWorst = Math.max(hammersleyWorst, Math.abs(m.scale - exact.scale), Math.abs(m.bias - exact.bias));
-    }
+    for (let i = 0; i < 12; i++)
+      for (let j = 0; j < 12; j++) {
+        const mu = tableNdotV(i, 12),
+          r = tableRoughness(j, 12);
+        const exact = splitSum(mu, r, { geometry });
+        const m = splitSumMonteCarlo(mu, r, 256, 'vndf', { geometry });
+        hammersleyWorst = Math.max(hammersleyWorst, Math.abs(m.scale - exact.scale), Math.abs(m.bias - exact.bias));
+      }
     expect(e256).toBeLessThan(hammersleyWorst);
   });
 
@@ -202,20 +256,28 @@ describe('split-sum against high-precision integration', () => {
   // the L2 distance between the normalised true lobe w = f (n.l) (F = 1) and the prefilter's
   // head-on kernel K_d ~ D(h) (d.l)+ around d = normalize(mix(R, n, t)), by a midpoint rule on a
   // 0.75-degree grid of the whole sphere (both lobes are >= 5 degrees wide for r >= 0.3).
-  test('the fitted dominant direction is the L2-closest kernel direction, and beats Filament\'s alpha^2', () => {
-    const NT = 240, NP = 480;
+  test("the fitted dominant direction is the L2-closest kernel direction, and beats Filament's alpha^2", () => {
+    const NT = 240,
+      NP = 480;
     const grid: [number, number, number, number][] = [];
-    for (let i = 0; i < NT; i++) for (let j = 0; j < NP; j++) {
-      const th = ((i + 0.5) / NT) * Math.PI, ph = ((j + 0.5) / NP) * 2 * Math.PI;
-      grid.push([Math.sin(th) * Math.cos(ph), Math.sin(th) * Math.sin(ph), Math.cos(th), Math.sin(th) * (Math.PI / NT) * ((2 * Math.PI) / NP)]);
-    }
+    for (let i = 0; i < NT; i++)
+      for (let j = 0; j < NP; j++) {
+        const th = ((i + 0.5) / NT) * Math.PI,
+          ph = ((j + 0.5) / NP) * 2 * Math.PI;
+        grid.push([Math.sin(th) * Math.cos(ph), Math.sin(th) * Math.sin(ph), Math.cos(th), Math.sin(th) * (Math.PI / NT) * ((2 * Math.PI) / NP)]);
+      }
     const normalised = (f: (l: Vec3) => number) => {
       const values = grid.map(([x, y, z]) => f([x, y, z]));
       const total = values.reduce((acc, x, k) => acc + x * grid[k]![3], 0);
       return values.map((x) => x / total);
     };
     const distance = (a: number[], b: number[]) => Math.sqrt(a.reduce((acc, x, k) => acc + (x - b[k]!) ** 2 * grid[k]![3], 0));
-    for (const [mu, r] of [[0.05, 0.6], [0.2, 0.45], [0.4, 0.8], [0.1, 0.3]] as const) {
+    for (const [mu, r] of [
+      [0.05, 0.6],
+      [0.2, 0.45],
+      [0.4, 0.8],
+      [0.1, 0.3],
+    ] as const) {
       const alpha = alphaFromRoughness(r);
       const v: Vec3 = [Math.sqrt(1 - mu * mu), 0, mu];
       const w = normalised((l) => (l[2] > 0 ? evaluateBrdf({ ...WHITE_METAL, roughness: r }, N, v, l).specular[0]! * l[2] : 0));
@@ -223,11 +285,14 @@ describe('split-sum against high-precision integration', () => {
         const m: Vec3 = [-v[0] * (1 - t), 0, mu * (1 - t) + t];
         const len = Math.hypot(m[0], m[2]);
         const d: Vec3 = [m[0] / len, 0, m[2] / len];
-        return distance(w, normalised((l) => {
-          const dl = d[0] * l[0] + d[2] * l[2];
-          const sin2 = ((d[0] - l[0]) ** 2 + l[1] ** 2 + (d[2] - l[2]) ** 2) / 4;
-          return dl > 0 ? textbookD(Math.sqrt(1 - sin2), alpha) * dl : 0;
-        }));
+        return distance(
+          w,
+          normalised((l) => {
+            const dl = d[0] * l[0] + d[2] * l[2];
+            const sin2 = ((d[0] - l[0]) ** 2 + l[1] ** 2 + (d[2] - l[2]) ** 2) / 4;
+            return dl > 0 ? textbookD(Math.sqrt(1 - sin2), alpha) * dl : 0;
+          }),
+        );
       };
       const fit = dominantDirectionMix(mu, r);
       const scan = Array.from({ length: 21 }, (_, k) => at(k / 20));
@@ -245,11 +310,12 @@ describe('split-sum against high-precision integration', () => {
       const ts = [0.9, 0.7, 0.4, 0.2, 0.05].map((mu) => dominantDirectionMix(mu, r));
       for (let k = 1; k < ts.length; k++) expect(ts[k]!, `r ${r}`).toBeGreaterThan(ts[k - 1]!);
     }
-    for (const mu of [1e-4, 0.3, 0.7, 1]) for (const r of [0.2, 0.5, 0.8, 1]) {
-      const t = dominantDirectionMix(mu, r);
-      expect(t).toBeGreaterThanOrEqual(0);
-      expect(t).toBeLessThanOrEqual(1);
-    }
+    for (const mu of [1e-4, 0.3, 0.7, 1])
+      for (const r of [0.2, 0.5, 0.8, 1]) {
+        const t = dominantDirectionMix(mu, r);
+        expect(t).toBeGreaterThanOrEqual(0);
+        expect(t).toBeLessThanOrEqual(1);
+      }
   });
 
   test('tables are generated at the edges: node 0 is n.v = 0 (floored) and the last node is 1', () => {
@@ -281,9 +347,10 @@ describe('split-sum against high-precision integration', () => {
 describe('energy table (multi-scatter compensation)', () => {
   test.each(GEOMETRY_MODELS)('%s: E_table within 1e-3 of the exact albedo for n.v >= 0.01', (geometry) => {
     const table = energyTable(geometry);
-    for (const r of [0.01, 0.03, 0.1, 0.27, 0.5, 0.77, 1]) for (const mu of [0.01, 0.013, 0.03, 0.1, 0.33, 0.6, 0.95, 1]) {
-      expect(Math.abs(lookupEnergy(table, mu, r) - directionalAlbedo(mu, r, { geometry }))).toBeLessThan(1e-3);
-    }
+    for (const r of [0.01, 0.03, 0.1, 0.27, 0.5, 0.77, 1])
+      for (const mu of [0.01, 0.013, 0.03, 0.1, 0.33, 0.6, 0.95, 1]) {
+        expect(Math.abs(lookupEnergy(table, mu, r) - directionalAlbedo(mu, r, { geometry }))).toBeLessThan(1e-3);
+      }
   });
   test('1 - E_avg is the exact integral of the interpolated table', () => {
     const table = energyTable('smith-height-correlated');
@@ -310,19 +377,26 @@ describe('samplers: pdfs integrate to 1 and samples follow them (chi-square)', (
     ['GGX VNDF (alpha 0.3, v at 66 deg)', (u) => sampleGGX_VNDF(v, u, 0.3), (h) => pdfGGX_VNDF(v, h, 0.3)],
     ['GGX VNDF (alpha 0.8, v = n)', (u) => sampleGGX_VNDF([0, 0, 1], u, 0.8), (h) => pdfGGX_VNDF([0, 0, 1], h, 0.8)],
   ];
-  const MU_BINS = 16, PHI_BINS = 8;
+  const MU_BINS = 16,
+    PHI_BINS = 8;
   /** pdf integrated over one (cos theta, phi) bin by 9 x 9 Clenshaw-Curtis. */
   function binProbability(pdf: (w: Vec3) => number, i: number, j: number): number {
-    return integrateCC((mu) => integrateCC((phi) => pdf(dir(mu, phi)), (2 * Math.PI * j) / PHI_BINS, (2 * Math.PI * (j + 1)) / PHI_BINS, 8), i / MU_BINS, (i + 1) / MU_BINS, 8);
+    return integrateCC(
+      (mu) => integrateCC((phi) => pdf(dir(mu, phi)), (2 * Math.PI * j) / PHI_BINS, (2 * Math.PI * (j + 1)) / PHI_BINS, 8),
+      i / MU_BINS,
+      (i + 1) / MU_BINS,
+      8,
+    );
   }
   test.each(cases)('%s', (_, sample, pdf) => {
     let total = 0;
     const expected: number[] = [];
-    for (let i = 0; i < MU_BINS; i++) for (let j = 0; j < PHI_BINS; j++) {
-      const p = binProbability(pdf, i, j);
-      expected.push(p);
-      total += p;
-    }
+    for (let i = 0; i < MU_BINS; i++)
+      for (let j = 0; j < PHI_BINS; j++) {
+        const p = binProbability(pdf, i, j);
+        expected.push(p);
+        total += p;
+      }
     // The pdf's integral, by the same bins: 1 to the quadrature's accuracy.
     expect(Math.abs(total - 1)).toBeLessThan(1e-3);
     const n = 40000;
@@ -338,10 +412,14 @@ describe('samplers: pdfs integrate to 1 and samples follow them (chi-square)', (
     }
     // Pearson chi-square over bins with an expected count >= 5, against the 0.999 quantile
     // (Wilson-Hilferty): a correct sampler fails 1 run in 1000, a wrong one fails by orders of magnitude.
-    let chi2 = 0, dof = -1;
+    let chi2 = 0,
+      dof = -1;
     expected.forEach((p, b) => {
       const e = p * n;
-      if (e >= 5) { chi2 += (counts[b] - e) ** 2 / e; dof++; }
+      if (e >= 5) {
+        chi2 += (counts[b] - e) ** 2 / e;
+        dof++;
+      }
     });
     const z = 3.09;
     const critical = dof * (1 - 2 / (9 * dof) + z * Math.sqrt(2 / (9 * dof))) ** 3;
@@ -360,10 +438,15 @@ describe('Blinn-Phong (for the energy lesson)', () => {
     // Directional albedo of (n.h)^s at normal incidence, over l: > 1 for s < ~17, so lesson 2 can
     // show a highlight brighter than white. Computed here by quadrature, not quoted.
     const s = shininessFromRoughness(0.7);
-    const albedo = albedoByHalfVectors((vv, l) => {
-      const h = normalize3([vv[0] + l[0], vv[1] + l[1], vv[2] + l[2]]);
-      return BlinnPhong(h[2], h[0] * h[0] + h[1] * h[1], s);
-    }, [0, 0, 1], 0.5, 64);
+    const albedo = albedoByHalfVectors(
+      (vv, l) => {
+        const h = normalize3([vv[0] + l[0], vv[1] + l[1], vv[2] + l[2]]);
+        return BlinnPhong(h[2], h[0] * h[0] + h[1] * h[1], s);
+      },
+      [0, 0, 1],
+      0.5,
+      64,
+    );
     expect(albedo).toBeGreaterThan(1);
     expect(shininessFromRoughness(1)).toBe(0);
   });

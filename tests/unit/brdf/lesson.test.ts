@@ -6,8 +6,19 @@
  */
 import { describe, expect, test } from 'vitest';
 import {
-  D_GGX, F_Schlick, Fd_Lambert, MIN_ROUGHNESS, MIN_ROUGHNESS_MEDIUMP, REFERENCE_SWITCHES, allModels, evaluateLessonTerms, evaluateTerms,
-  type BrdfTerms, type LessonSwitches, type Material, type Vec3,
+  D_GGX,
+  F_Schlick,
+  Fd_Lambert,
+  MIN_ROUGHNESS,
+  MIN_ROUGHNESS_MEDIUMP,
+  REFERENCE_SWITCHES,
+  allModels,
+  evaluateLessonTerms,
+  evaluateTerms,
+  type BrdfTerms,
+  type LessonSwitches,
+  type Material,
+  type Vec3,
 } from '../../../src/brdf/index';
 
 const unit = (a: Vec3): Vec3 => {
@@ -19,7 +30,20 @@ function cases(): { m: Material; n: Vec3; v: Vec3; l: Vec3 }[] {
   const out = [];
   for (const roughness of [0, 0.05, 0.3, 0.7, 1]) {
     for (const metallic of [0, 1]) {
-      for (const [v, l] of [[[0.3, 0, 1], [-0.2, 0.4, 1]], [[0.9, 0.1, 0.2], [-0.8, 0, 0.5]], [[0, 0, 1], [0, 0, 1]]] as [Vec3, Vec3][]) {
+      for (const [v, l] of [
+        [
+          [0.3, 0, 1],
+          [-0.2, 0.4, 1],
+        ],
+        [
+          [0.9, 0.1, 0.2],
+          [-0.8, 0, 0.5],
+        ],
+        [
+          [0, 0, 1],
+          [0, 0, 1],
+        ],
+      ] as [Vec3, Vec3][]) {
         out.push({ m: { albedo: [0.8, 0.5, 0.2] as Vec3, metallic, roughness }, n: [0, 0, 1] as Vec3, v: unit(v), l: unit(l) });
       }
     }
@@ -42,25 +66,55 @@ describe('the lesson BRDF', () => {
   });
 
   const switchCases: [string, Partial<LessonSwitches>, (t: BrdfTerms, m: Material, s: BrdfTerms) => void][] = [
-    ['D off: specular = V F', { termD: false }, (t, _m, s) => close(s.specular, map3((c) => t.V * t.F[c]!))],
+    [
+      'D off: specular = V F',
+      { termD: false },
+      (t, _m, s) =>
+        close(
+          s.specular,
+          map3((c) => t.V * t.F[c]!),
+        ),
+    ],
     ['G off: V = 1 / (4 n.v n.l)', { termG: false }, (t, _m, s) => expect(s.V).toBeCloseTo(1 / (4 * t.NdotV * t.NdotL), 12)],
-    ['F off: specular = D V, diffuse weight 1', { termF: false }, (t, m, s) => {
-      close(s.specular, [t.D * t.V, t.D * t.V, t.D * t.V]);
-      close(s.diffuse, lambert(m, [0, 0, 0]));
-    }],
-    ['diffuse off', { termDiffuse: false }, (t, _m, s) => {
-      expect(s.diffuse).toEqual([0, 0, 0]);
-      close(s.specular, t.specular);
-    }],
-    ['specular off', { termSpecular: false }, (t, _m, s) => {
-      expect(s.specular).toEqual([0, 0, 0]);
-      close(s.diffuse, t.diffuse);
-    }],
+    [
+      'F off: specular = D V, diffuse weight 1',
+      { termF: false },
+      (t, m, s) => {
+        close(s.specular, [t.D * t.V, t.D * t.V, t.D * t.V]);
+        close(s.diffuse, lambert(m, [0, 0, 0]));
+      },
+    ],
+    [
+      'diffuse off',
+      { termDiffuse: false },
+      (t, _m, s) => {
+        expect(s.diffuse).toEqual([0, 0, 0]);
+        close(s.specular, t.specular);
+      },
+    ],
+    [
+      'specular off',
+      { termSpecular: false },
+      (t, _m, s) => {
+        expect(s.specular).toEqual([0, 0, 0]);
+        close(s.diffuse, t.diffuse);
+      },
+    ],
     ['mistake noFresnel: F = F0', { mistakeNoFresnel: true }, (t, _m, s) => close(s.F, t.F0)],
-    ['mistake zeroF0: F0 = albedo metallic', { mistakeZeroF0: true }, (t, m, s) => {
-      close(s.F0, map3((c) => m.albedo[c]! * m.metallic));
-      close(s.F, map3((c) => F_Schlick(t.VdotH, s.F0[c]!, 1)));
-    }],
+    [
+      'mistake zeroF0: F0 = albedo metallic',
+      { mistakeZeroF0: true },
+      (t, m, s) => {
+        close(
+          s.F0,
+          map3((c) => m.albedo[c]! * m.metallic),
+        );
+        close(
+          s.F,
+          map3((c) => F_Schlick(t.VdotH, s.F0[c]!, 1)),
+        );
+      },
+    ],
     ['mistake linearRoughness: alpha = roughness', { mistakeLinearRoughness: true }, (_t, m, s) => expect(s.alpha).toBe(Math.max(m.roughness, MIN_ROUGHNESS))],
   ];
   for (const [name, sw, check] of switchCases) {

@@ -157,13 +157,16 @@ export function albedoByHalfVectors(f: (v: Vec3, l: Vec3) => number, v: Vec3, al
     const phi = (2 * Math.PI * (k + 0.5)) / phiSteps;
     const p = v[0] * Math.cos(phi) + v[1] * Math.sin(phi);
     const horizon = Math.atan2(v[2], -p) / 2;
-    sum += integratePanelsCC((theta) => {
-      const h = halfVector(theta, phi);
-      const VdotH = v[0] * h[0] + v[1] * h[1] + v[2] * h[2];
-      const l: Vec3 = [2 * VdotH * h[0] - v[0], 2 * VdotH * h[1] - v[1], 2 * VdotH * h[2] - v[2]];
-      if (!(l[2] > 0) || !(VdotH > 0)) return 0;
-      return f(v, l) * l[2] * 4 * VdotH * Math.sin(theta);
-    }, clusteredEdges(Math.max(alpha, 1e-6), horizon));
+    sum += integratePanelsCC(
+      (theta) => {
+        const h = halfVector(theta, phi);
+        const VdotH = v[0] * h[0] + v[1] * h[1] + v[2] * h[2];
+        const l: Vec3 = [2 * VdotH * h[0] - v[0], 2 * VdotH * h[1] - v[1], 2 * VdotH * h[2] - v[2]];
+        if (!(l[2] > 0) || !(VdotH > 0)) return 0;
+        return f(v, l) * l[2] * 4 * VdotH * Math.sin(theta);
+      },
+      clusteredEdges(Math.max(alpha, 1e-6), horizon),
+    );
   }
   return (sum * 2 * Math.PI) / phiSteps;
 }

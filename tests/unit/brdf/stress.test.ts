@@ -12,19 +12,34 @@ const ROUGHNESS = [0, 1e-4, 0.01, 0.045, 0.089, 0.5, 1];
 const COSINES = [-0.3, 0, 1e-7, 1e-4, 0.5, 1];
 const PRECISIONS: Precision[] = ['fp64', 'fp32', 'fp16', 'fp16-ftz'];
 
-interface Case { m: Material; v: Vec3; l: Vec3; belowHorizon: boolean; label: string }
+interface Case {
+  m: Material;
+  v: Vec3;
+  l: Vec3;
+  belowHorizon: boolean;
+  label: string;
+}
 
 function stressCases(): Case[] {
   const cases: Case[] = [];
-  for (const roughness of ROUGHNESS) for (const metallic of [0, 1]) {
-    const m: Material = { albedo: [0.9, 0.6, 0.3], metallic, roughness };
-    for (const mv of COSINES) for (const ml of COSINES) for (const phi of [0, Math.PI / 2, Math.PI]) {
-      cases.push({ m, v: dir(mv, 0), l: dir(ml, phi), belowHorizon: mv <= 0 || ml <= 0, label: `r=${roughness} m=${metallic} nv=${mv} nl=${ml} phi=${phi}` });
+  for (const roughness of ROUGHNESS)
+    for (const metallic of [0, 1]) {
+      const m: Material = { albedo: [0.9, 0.6, 0.3], metallic, roughness };
+      for (const mv of COSINES)
+        for (const ml of COSINES)
+          for (const phi of [0, Math.PI / 2, Math.PI]) {
+            cases.push({
+              m,
+              v: dir(mv, 0),
+              l: dir(ml, phi),
+              belowHorizon: mv <= 0 || ml <= 0,
+              label: `r=${roughness} m=${metallic} nv=${mv} nl=${ml} phi=${phi}`,
+            });
+          }
+      const v = dir(0.6, 0.3);
+      cases.push({ m, v, l: [-v[0], -v[1], -v[2]], belowHorizon: true, label: `r=${roughness} l=-v` });
+      cases.push({ m, v: N, l: N, belowHorizon: false, label: `r=${roughness} v=l=n` });
     }
-    const v = dir(0.6, 0.3);
-    cases.push({ m, v, l: [-v[0], -v[1], -v[2]], belowHorizon: true, label: `r=${roughness} l=-v` });
-    cases.push({ m, v: N, l: N, belowHorizon: false, label: `r=${roughness} v=l=n` });
-  }
   return cases;
 }
 
@@ -92,8 +107,10 @@ describe('half precision', () => {
     })();
     for (let i = 0; i < 2000; i++) {
       const m: Material = { albedo: [r(), r(), r()], metallic: r(), roughness: 0.05 + 0.95 * r() };
-      const v = dir(0.02 + 0.98 * r(), 0), l = dir(0.02 + 0.98 * r(), 2 * Math.PI * r());
-      const a = evaluateBrdf(m, N, v, l), b = evaluateBrdfEmulated(m, N, v, l, undefined, 'fp32');
+      const v = dir(0.02 + 0.98 * r(), 0),
+        l = dir(0.02 + 0.98 * r(), 2 * Math.PI * r());
+      const a = evaluateBrdf(m, N, v, l),
+        b = evaluateBrdfEmulated(m, N, v, l, undefined, 'fp32');
       for (let c = 0; c < 3; c++) {
         if (a.specular[c]! > 1e-6) expect(Math.abs(b.specular[c]! / a.specular[c]! - 1)).toBeLessThan(1e-3);
         if (a.diffuse[c]! > 1e-6) expect(Math.abs(b.diffuse[c]! / a.diffuse[c]! - 1)).toBeLessThan(1e-3);

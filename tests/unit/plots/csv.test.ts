@@ -24,7 +24,9 @@ describe('CSV', () => {
       const s = plot.main.samples[i]!;
       const c = plot.compare!.samples[i]!;
       // Object.is: bit-exact, -0 included; String(x) is the shortest round-tripping decimal.
-      expect(row.map((x) => Object.is(x, 0) ? 0 : x)).toEqual([s.t * (180 / Math.PI), s.l[0], s.l[1], s.l[2], s.diffuse, s.specular, s.total, c.diffuse, c.specular, c.total].map((x) => Object.is(x, 0) ? 0 : x));
+      expect(row.map((x) => (Object.is(x, 0) ? 0 : x))).toEqual(
+        [s.t * (180 / Math.PI), s.l[0], s.l[1], s.l[2], s.diffuse, s.specular, s.total, c.diffuse, c.specular, c.total].map((x) => (Object.is(x, 0) ? 0 : x)),
+      );
     });
   });
 

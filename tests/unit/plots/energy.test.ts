@@ -1,5 +1,5 @@
 import { describe, expect, test } from 'vitest';
-import { directionalAlbedo, averageAlbedo, GEOMETRY_MODELS} from '../../../src/brdf';
+import { directionalAlbedo, averageAlbedo, GEOMETRY_MODELS } from '../../../src/brdf';
 import { albedoCurve, averageCurve, averageCurveAsync, energyHeadline, interpolateCurve, energyKeys } from '../../../src/plots/energy';
 
 describe('energy curves are the reference', () => {
@@ -17,7 +17,11 @@ describe('energy curves are the reference', () => {
   });
 
   test('interpolation returns the nodes and stays between them', () => {
-    const curve = [{ x: 0, y: 1 }, { x: 0.5, y: 3 }, { x: 1, y: 2 }];
+    const curve = [
+      { x: 0, y: 1 },
+      { x: 0.5, y: 3 },
+      { x: 1, y: 2 },
+    ];
     expect(interpolateCurve(curve, 0.5)).toBe(3);
     expect(interpolateCurve(curve, 0.25)).toBe(2);
     expect(interpolateCurve(curve, -1)).toBe(1);

@@ -115,7 +115,12 @@ describe('mirror direction and peaks', () => {
   test('no direction on a fine grid beats the peak (global maximum)', () => {
     // 0.005 deg grid. No grid point can exceed the true maximum, and the found peak may fall
     // short of it only by the golden-section tolerance (~1e-12 relative).
-    for (const [thetaV, roughness, quantity] of [[60, 0.4, 'fr-cos'], [30, 0.15, 'fr'], [85, 0.7, 'fr-cos'], [5, 0.9, 'fr']] as const) {
+    for (const [thetaV, roughness, quantity] of [
+      [60, 0.4, 'fr-cos'],
+      [30, 0.15, 'fr'],
+      [85, 0.7, 'fr-cos'],
+      [5, 0.9, 'fr'],
+    ] as const) {
       const p = params({ thetaV: thetaV * DEG, quantity, material: { ...gold, roughness } });
       const peak = findPeak(p, 'total');
       let gridMax = 0;
@@ -134,7 +139,9 @@ describe('mirror direction and peaks', () => {
     // weighting pulls f_r cos toward the normal. Both shifts are several degrees at r = 0.5, 75 deg.
     const rough = { ...gold, roughness: 0.5 };
     const fr = lobeReadout(buildLobePlot({ material: rough, lobe: lobeModel(), compare: null, thetaDeg: 75, phiDeg: 0, quantity: 'fr', channel: 'luminance' }));
-    const frCos = lobeReadout(buildLobePlot({ material: rough, lobe: lobeModel(), compare: null, thetaDeg: 75, phiDeg: 0, quantity: 'fr-cos', channel: 'luminance' }));
+    const frCos = lobeReadout(
+      buildLobePlot({ material: rough, lobe: lobeModel(), compare: null, thetaDeg: 75, phiDeg: 0, quantity: 'fr-cos', channel: 'luminance' }),
+    );
     expect(fr.mirror).toBeCloseTo(75, 10);
     expect(fr.main.offSpecular).toBeGreaterThan(2);
     expect(frCos.main.offSpecular).toBeLessThan(-2);
@@ -156,7 +163,15 @@ describe('Blinn-Phong overlay (lesson 2)', () => {
   });
 
   test('it has no directional albedo from the microfacet table', () => {
-    const plot = buildLobePlot({ material: plastic, lobe: lobeModel(), compare: lobeModel({}, 'blinn-phong'), thetaDeg: 30, phiDeg: 0, quantity: 'fr-cos', channel: 'luminance' });
+    const plot = buildLobePlot({
+      material: plastic,
+      lobe: lobeModel(),
+      compare: lobeModel({}, 'blinn-phong'),
+      thetaDeg: 30,
+      phiDeg: 0,
+      quantity: 'fr-cos',
+      channel: 'luminance',
+    });
     expect(plot.compare?.directionalAlbedo).toBeNull();
     expect(plot.main.directionalAlbedo).toBe(directionalAlbedo(Math.cos(30 * DEG), plastic.roughness, plot.main.lobe.model));
   });
@@ -200,7 +215,11 @@ describe('following a picked point', () => {
     // v is at thetaV in the plane of incidence; l lies in the slice at its signed angle.
     const n: Vec3 = [0.3, 0.8, 0.52];
     const v: Vec3 = [0.9, 0.2, 0.4];
-    for (const l of [[0.1, 0.3, 0.95], [-0.6, 0.7, 0.2], [0.9, 0.5, -0.1]] as Vec3[]) {
+    for (const l of [
+      [0.1, 0.3, 0.95],
+      [-0.6, 0.7, 0.2],
+      [0.9, 0.5, -0.1],
+    ] as Vec3[]) {
       const f = frameOfPick(n, v, l);
       const nu = Math.hypot(...n);
       const NdotL = (n[0] * l[0] + n[1] * l[1] + n[2] * l[2]) / (nu * Math.hypot(...l));

@@ -126,7 +126,13 @@ describe('the 3D peak is the 2D readout peak', () => {
     test(name, () => {
       const m = buildLobeMesh(p);
       const plot = buildLobePlot({
-        material: p.material, lobe: p.lobe, compare: null, thetaDeg: p.thetaV / DEG, phiDeg: 0, quantity: p.quantity, channel: p.channel,
+        material: p.material,
+        lobe: p.lobe,
+        compare: null,
+        thetaDeg: p.thetaV / DEG,
+        phiDeg: 0,
+        quantity: p.quantity,
+        channel: p.channel,
       });
       const peak2d = lobeReadout(plot).main.peak.angle;
       // The peak vertex is in the plane of incidence (y = 0: column 0 or cols / 2).

@@ -14,12 +14,37 @@ import { MATERIAL_SCHEMA } from '../../../src/state/material';
 import { ParamStore, type ParamSpec, type Schema } from '../../../src/state/schema';
 
 const SCHEMAS: Record<string, Schema> = {
-  material: MATERIAL_SCHEMA, lobe: LOBE_SCHEMA, energy: ENERGY_SCHEMA, furnace: FURNACE_SCHEMA, ibl: IBL_SCHEMA,
+  material: MATERIAL_SCHEMA,
+  lobe: LOBE_SCHEMA,
+  energy: ENERGY_SCHEMA,
+  furnace: FURNACE_SCHEMA,
+  ibl: IBL_SCHEMA,
 };
 const LONG = 'x'.repeat(100_000);
 const HOSTILE: unknown[] = [
-  Symbol('s'), 10n, {}, [], [Symbol('t')], null, undefined, Number.NaN, Number.POSITIVE_INFINITY, '0x10', '0o20', '0b10000',
-  LONG, `0.5${LONG}`, () => 1, Object.create(null), { toString: () => { throw new Error('no'); } }, new Date(0), '<img src=x onerror=alert(1)>',
+  Symbol('s'),
+  10n,
+  {},
+  [],
+  [Symbol('t')],
+  null,
+  undefined,
+  Number.NaN,
+  Number.POSITIVE_INFINITY,
+  '0x10',
+  '0o20',
+  '0b10000',
+  LONG,
+  `0.5${LONG}`,
+  () => 1,
+  Object.create(null),
+  {
+    toString: () => {
+      throw new Error('no');
+    },
+  },
+  new Date(0),
+  '<img src=x onerror=alert(1)>',
 ];
 /** Longest message text besides the quoted input (the longest is the list's, with its kept list). */
 const MESSAGE_BUDGET = 240;
@@ -36,8 +61,12 @@ function allowed(spec: ParamSpec, value: unknown): boolean {
     case 'color':
       return typeof value === 'string' && /^#[0-9a-f]{6}$/.test(value);
     case 'list':
-      return Array.isArray(value) && value.length >= 1 && value.length <= spec.maxCount
-        && value.every((x) => typeof x === 'number' && x >= spec.element.min && x <= spec.element.max);
+      return (
+        Array.isArray(value) &&
+        value.length >= 1 &&
+        value.length <= spec.maxCount &&
+        value.every((x) => typeof x === 'number' && x >= spec.element.min && x <= spec.element.max)
+      );
   }
 }
 
@@ -68,7 +97,13 @@ describe('hostile input to every schema parameter', () => {
       expect(store.get('roughness')).toBe(MATERIAL_SCHEMA.roughness.default);
       expect(store.allMessages().join(' ')).toContain('is not a decimal number');
     }
-    for (const [raw, value] of [['.5', 0.5], ['+0.25', 0.25], ['5e-1', 0.5], ['1.', 1], [' 0.75 ', 0.75]] as const) {
+    for (const [raw, value] of [
+      ['.5', 0.5],
+      ['+0.25', 0.25],
+      ['5e-1', 0.5],
+      ['1.', 1],
+      [' 0.75 ', 0.75],
+    ] as const) {
       expect(store.set('roughness', raw, 'attribute'), raw).toBe(true);
       expect(store.get('roughness')).toBe(value);
     }

@@ -35,7 +35,10 @@ describe('lobe and energy parameters (src/state schema)', () => {
 
 describe('compare attribute', () => {
   test('takes key:value pairs', () => {
-    expect(parseCompare('geometry:smith-height-correlated fresnel:exact').value).toEqual({ shading: null, model: { geometry: 'smith-height-correlated', fresnel: 'exact' } });
+    expect(parseCompare('geometry:smith-height-correlated fresnel:exact').value).toEqual({
+      shading: null,
+      model: { geometry: 'smith-height-correlated', fresnel: 'exact' },
+    });
     expect(parseCompare('shading:blinn-phong').value).toEqual({ shading: 'blinn-phong', model: {} });
     expect(parseCompare('multi-scatter:true,diffuse:burley').value).toEqual({ shading: null, model: { multiScatter: true, diffuse: 'burley' } });
     expect(parseCompare(null)).toEqual({ value: null, message: null });

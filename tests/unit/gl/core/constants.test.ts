@@ -37,7 +37,16 @@ describe('GLSL constants come from src/brdf/constants.ts', () => {
     expect(new Set(names).size).toBe(names.length);
     for (const g of GLSL_CONSTANT_GROUPS) expect(g.origin).toMatch(/^src\//);
     // The IBL, tone-mapping, PCG and display defines come this way too (they used to be build defines).
-    for (const name of ['IBL_ENV_CUBE_SIZE', 'SH_K00', 'TONE_MAPPING_ACES', 'PCG_MULTIPLIER', 'DISPLAY_LUT', 'IBL_SCENE_FLOOR', 'FURNACE_VIEW_HEAT', 'MATERIAL_MAX_LIGHTS'])
+    for (const name of [
+      'IBL_ENV_CUBE_SIZE',
+      'SH_K00',
+      'TONE_MAPPING_ACES',
+      'PCG_MULTIPLIER',
+      'DISPLAY_LUT',
+      'IBL_SCENE_FLOOR',
+      'FURNACE_VIEW_HEAT',
+      'MATERIAL_MAX_LIGHTS',
+    ])
       expect(names, name).toContain(name);
   });
 
@@ -55,7 +64,7 @@ describe('GLSL constants come from src/brdf/constants.ts', () => {
     for (const alpha of [1e-4, 0.01, 0.3, 1])
       for (const mu of [0, 1e-4, 0.01, 0.5, 0.99, 1]) {
         const a = alpha * w;
-        expect(mu * (1 + a) / (mu + a)).toBeCloseTo(energyU(mu, alpha), 14);
+        expect((mu * (1 + a)) / (mu + a)).toBeCloseTo(energyU(mu, alpha), 14);
         const u = energyU(mu, alpha);
         expect((a * u) / (1 + a - u)).toBeCloseTo(energyMu(u, alpha), 12);
       }
@@ -82,8 +91,11 @@ describe('no generated constant is repeated as a GLSL literal', () => {
   // Of the other groups, the fractions (IBL_LUMA_*, SH_K*, ...) and the 32-bit hash constants:
   // their integer sizes (SOBOL_BITS 24, a 64-texel table) coincide with unrelated counts in GLSL
   // (a 24 x 12 bump grid, a 1/64 coverage threshold).
-  const isScanned = (group: (typeof GLSL_CONSTANT_GROUPS)[number], v: number) => group.origin === 'src/brdf/constants.ts' || !Number.isInteger(v) || v >= 2 ** 16;
-  const scanned = GLSL_CONSTANT_GROUPS.flatMap((g) => Object.entries(g.values).filter(([, v]) => isScanned(g, v))).filter(([, v]) => !COEFFICIENTS.has(v) && !isSmallCount(v));
+  const isScanned = (group: (typeof GLSL_CONSTANT_GROUPS)[number], v: number) =>
+    group.origin === 'src/brdf/constants.ts' || !Number.isInteger(v) || v >= 2 ** 16;
+  const scanned = GLSL_CONSTANT_GROUPS.flatMap((g) => Object.entries(g.values).filter(([, v]) => isScanned(g, v))).filter(
+    ([, v]) => !COEFFICIENTS.has(v) && !isSmallCount(v),
+  );
 
   it('scans for something (the scan itself finds a planted literal)', () => {
     const planted = literals('float x = 1.5625; // 0.04 in a comment is fine\nfloat y = 1.0;');
@@ -92,11 +104,14 @@ describe('no generated constant is repeated as a GLSL literal', () => {
 
   it('every shader file', () => {
     const hits: string[] = [];
-    for (const [path, source] of Object.entries(SHADER_FILES))
-      for (const lit of literals(source))
-        for (const [name, value] of scanned)
-          // 1e-3 relative: catches truncated copies (3.14159, 0.3183) as well as exact ones
+    // 1e-3 relative: catches truncated copies (3.14159, 0.3183) as well as exact ones
+    for (const [path, source] of Object.entries(SHADER_FILES)) {
+      for (const lit of literals(source)) {
+        for (const [name, value] of scanned) {
           if (Math.abs(lit.value - value) <= 1e-3 * Math.abs(value)) hits.push(`shaders/${path}:${lit.line}: ${lit.text} repeats ${name}`);
+        }
+      }
+    }
     expect(hits).toEqual([]);
     expect(Object.keys(SHADER_FILES).length).toBeGreaterThan(15);
   });

@@ -4,7 +4,18 @@ import { GEOMETRY_MODELS } from '../../../../src/brdf/index';
 import { createProgram, ProgramCache } from '../../../../src/gl/core/programs';
 import { buildShader, type ShaderFileSet } from '../../../../src/gl/core/shaderLoader';
 import {
-  bool, declarationOf, defineUniforms, float, floatArray, int, sourceUniforms, texture, uniformDrift, vec2, vec3, vec3Array,
+  bool,
+  declarationOf,
+  defineUniforms,
+  float,
+  floatArray,
+  int,
+  sourceUniforms,
+  texture,
+  uniformDrift,
+  vec2,
+  vec3,
+  vec3Array,
 } from '../../../../src/gl/core/uniforms';
 import { displayProgram, fastProgram, truthProgram } from '../../../../src/gl/furnace/view';
 import { IBL_ENTRIES, iblProgram, type IblProgram } from '../../../../src/gl/ibl/programs';
@@ -30,7 +41,10 @@ describe('defineUniforms', () => {
     expect(a.uOn.value).toBe(true);
     expect(a.uSize.value.toArray()).toEqual([1, 2]);
     expect(a.uRows.value).toEqual([7, 7, 7]);
-    expect(a.uLights.value.map((v) => v.toArray())).toEqual([[0, 0, 1], [1, 0, 1]]);
+    expect(a.uLights.value.map((v) => v.toArray())).toEqual([
+      [0, 0, 1],
+      [1, 0, 1],
+    ]);
     expect(a.uMap.value).toBeNull();
     expect(a.uAlbedo.value).not.toBe(b.uAlbedo.value);
     expect(BLOCK.names).toEqual(['uRoughness', 'uCount', 'uOn', 'uSize', 'uAlbedo', 'uRows', 'uLights', 'uMap']);
@@ -45,7 +59,10 @@ describe('defineUniforms', () => {
     expect(u.uAlbedo.value).toBe(albedo); // the same Vector3, set in place
     expect(albedo.toArray()).toEqual([0.1, 0.2, 0.3]);
     expect(u.uRows.value).toEqual([1, 0, 0]);
-    expect(u.uLights.value.map((v) => v.toArray())).toEqual([[4, 5, 6], [0, 0, 0]]);
+    expect(u.uLights.value.map((v) => v.toArray())).toEqual([
+      [4, 5, 6],
+      [0, 0, 0],
+    ]);
     expect(u.uMap.value).toBe(map);
     expect(u.uCount.value).toBe(0);
   });
@@ -98,7 +115,10 @@ describe('the development check (drift between a declaration and its program)', 
       getMaterialProgram(makeVariant()),
       getMaterialProgram(makeVariant({ multiScatter: true, view: 'F', normalMap: 'tangent', surface: 'plane' })),
       ...GEOMETRY_MODELS.flatMap((geometry) => (Object.keys(IBL_ENTRIES) as IblProgram[]).map((p) => iblProgram(p, geometry).material)),
-      ...[false, true].flatMap((multiScatter) => [truthProgram({ geometry: 'schlick-ggx', multiScatter }).material, fastProgram({ geometry: 'schlick-ggx', multiScatter }).material]),
+      ...[false, true].flatMap((multiScatter) => [
+        truthProgram({ geometry: 'schlick-ggx', multiScatter }).material,
+        fastProgram({ geometry: 'schlick-ggx', multiScatter }).material,
+      ]),
       displayProgram().material,
     ];
     const drift = materials.flatMap((m) => {

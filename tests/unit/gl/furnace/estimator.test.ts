@@ -38,7 +38,8 @@ describe('points', () => {
   // i + j = m, holds exactly one of the first 2^m points (Sobol' 1967; Kollig and Keller 2002:
   // digit scrambling keeps the property). Checked for every shape up to 2^10 points.
   it.each([[[0, 0]], [[0x9e3779b9, 0x7f4a7c15]], [furnaceScrambleKeys(17, 23, 245)]] as [[number, number]][])(
-    'every prefix of 2^m points is a (0, m, 2)-net (keys %j)', (keys) => {
+    'every prefix of 2^m points is a (0, m, 2)-net (keys %j)',
+    (keys) => {
       for (let m = 1; m <= 10; m++) {
         const n = 1 << m;
         const points = Array.from({ length: n }, (_, i) => furnacePoint(i, keys));
@@ -48,7 +49,8 @@ describe('points', () => {
           expect(seen.size, `m=${m}, intervals 2^-${i} x 2^-${m - i}`).toBe(n);
         }
       }
-    });
+    },
+  );
 
   it('points lie in [0, 1)^2 and neighbouring pixels get different scrambles', () => {
     const a = furnaceScrambleKeys(10, 10, 245);
@@ -65,7 +67,13 @@ describe('points', () => {
 describe('orthonormalBasis (Duff et al. 2017)', () => {
   it('is orthonormal and right-handed around any unit normal, including both poles', () => {
     const rand = mulberry32(5);
-    const normals: Vec3[] = [[0, 0, 1], [0, 0, -1], [1, 0, 0], [0, -1, 0], [1e-8, 0, -1]];
+    const normals: Vec3[] = [
+      [0, 0, 1],
+      [0, 0, -1],
+      [1, 0, 0],
+      [0, -1, 0],
+      [1e-8, 0, -1],
+    ];
     for (let k = 0; k < 200; k++) {
       const z = rand() * 2 - 1;
       const phi = rand() * 2 * Math.PI;
@@ -78,7 +86,13 @@ describe('orthonormalBasis (Duff et al. 2017)', () => {
       const [t, b, nn] = orthonormalBasis(n);
       const dot = (a: Vec3, c: Vec3) => a[0] * c[0] + a[1] * c[1] + a[2] * c[2];
       // float64 arithmetic on unit vectors: 1e-12 is a thousand times its rounding.
-      for (const [a, c, want] of [[t, t, 1], [b, b, 1], [t, b, 0], [t, nn, 0], [b, nn, 0]] as [Vec3, Vec3, number][])
+      for (const [a, c, want] of [
+        [t, t, 1],
+        [b, b, 1],
+        [t, b, 0],
+        [t, nn, 0],
+        [b, nn, 0],
+      ] as [Vec3, Vec3, number][])
         expect(Math.abs(dot(a, c) - want)).toBeLessThan(1e-12);
       const cross: Vec3 = [t[1] * b[2] - t[2] * b[1], t[2] * b[0] - t[0] * b[2], t[0] * b[1] - t[1] * b[0]];
       expect(dot(cross, nn)).toBeCloseTo(1, 12);

@@ -5,8 +5,19 @@
  */
 import { describe, expect, it } from 'vitest';
 import {
-  FURNACE_SPHERE_MARGIN, canvasLayout, cellRect, cellSize, centrePixel, chooseArrangement, MIN_SIDE_BY_SIDE_CELL_PX,
-  sphereRadius, spherePixels, sphereStats, sphereValues, targetSize, texelOffset,
+  FURNACE_SPHERE_MARGIN,
+  canvasLayout,
+  cellRect,
+  cellSize,
+  centrePixel,
+  chooseArrangement,
+  MIN_SIDE_BY_SIDE_CELL_PX,
+  sphereRadius,
+  spherePixels,
+  sphereStats,
+  sphereValues,
+  targetSize,
+  texelOffset,
 } from '../../../../src/gl/furnace/layout';
 import { FURNACE_SCHEMA } from '../../../../src/state/furnace';
 import { check } from '../../../../src/state/schema';

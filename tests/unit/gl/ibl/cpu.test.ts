@@ -7,11 +7,16 @@ import { describe, expect, it } from 'vitest';
 import { mulberry32, type Vec3 } from '../../../../src/brdf/index';
 import { PREFILTER_LEVELS, levelRoughness, prefilterSamplesAt, roughnessToLod, PREFILTER_MAX_SAMPLES } from '../../../../src/gl/ibl/constants';
 import { diffuseFresnel, diffuseFresnelTable, lookupDiffuseFresnel } from '../../../../src/gl/ibl/diffuseFresnel';
+import { BRIGHT_TEXEL, SUN, brightTexelDirection, furnaceImage, loadEnvironment, singleTexelImage, sunSkyImage } from '../../../../src/gl/ibl/environments';
 import {
-  BRIGHT_TEXEL, SUN, brightTexelDirection, furnaceImage, loadEnvironment, singleTexelImage, sunSkyImage,
-} from '../../../../src/gl/ibl/environments';
-import {
-  buildSamplingTables, equirectDirection, equirectUv, luminance, radianceAt, radiantSum, texelSolidAngle, type EquirectImage,
+  buildSamplingTables,
+  equirectDirection,
+  equirectUv,
+  luminance,
+  radianceAt,
+  radiantSum,
+  texelSolidAngle,
+  type EquirectImage,
 } from '../../../../src/gl/ibl/equirect';
 import { irradianceCoefficients, projectSH9, shIrradiance } from '../../../../src/gl/ibl/sh9';
 import { directionFromAngles } from '../../../../src/gl/material/view';
@@ -38,7 +43,12 @@ describe('equirect', () => {
   });
 
   it('equirectUv inverts equirectDirection (three.js layout: v = 0 at the bottom)', () => {
-    for (const [u, v] of [[0.1, 0.2], [0.5, 0.5], [0.9, 0.77], [0.25, 0.01]] as const) {
+    for (const [u, v] of [
+      [0.1, 0.2],
+      [0.5, 0.5],
+      [0.9, 0.77],
+      [0.25, 0.01],
+    ] as const) {
       const [u2, v2] = equirectUv(equirectDirection(u, v));
       expect(u2).toBeCloseTo(u, 12);
       expect(v2).toBeCloseTo(v, 12);
@@ -62,7 +72,12 @@ describe('equirect', () => {
 describe('SH9 irradiance (Ramamoorthi and Hanrahan 2001)', () => {
   it('a uniform environment of radiance 1 gives E = pi in every direction', () => {
     const E = irradianceCoefficients(projectSH9(furnaceImage()));
-    for (const n of [[0, 0, 1], [0, 1, 0], [1, 0, 0], [0.6, -0.8, 0]] as Vec3[]) {
+    for (const n of [
+      [0, 0, 1],
+      [0, 1, 0],
+      [1, 0, 0],
+      [0.6, -0.8, 0],
+    ] as Vec3[]) {
       // Band 0 is A0 L00 Y00 = pi exactly (the solid angles sum to 4 pi); band 2's z^2 terms
       // vanish only up to the midpoint rule over 0.7-degree texels, O(h^2): measured 4e-6.
       expect(Math.abs(shIrradiance(E, n)[0] - Math.PI) / Math.PI).toBeLessThan(1e-4);
@@ -73,7 +88,12 @@ describe('SH9 irradiance (Ramamoorthi and Hanrahan 2001)', () => {
     const d: Vec3 = [0.48, 0.6, 0.64];
     const c = 0.7;
     const E = irradianceCoefficients(projectSH9(image((w) => 1 + c * (w[0] * d[0] + w[1] * d[1] + w[2] * d[2]))));
-    for (const n of [[0, 0, 1], [0, 1, 0], [0.48, 0.6, 0.64], [-1, 0, 0]] as Vec3[]) {
+    for (const n of [
+      [0, 0, 1],
+      [0, 1, 0],
+      [0.48, 0.6, 0.64],
+      [-1, 0, 0],
+    ] as Vec3[]) {
       const exact = Math.PI + ((2 * Math.PI) / 3) * c * (n[0] * d[0] + n[1] * d[1] + n[2] * d[2]);
       // A linear radiance lives in bands 0 and 1, which nine coefficients hold exactly; what is
       // left is the midpoint rule over 0.7-degree texels, O(h^2) ~ 2e-4 relative.

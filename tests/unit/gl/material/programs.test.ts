@@ -4,7 +4,13 @@ import { ENERGY_LUT_SIZE, energyTable } from '../../../../src/brdf/index';
 import { energyTextureData, getEnergyTexture } from '../../../../src/gl/material/energyTexture';
 import type { MaterialUniforms } from '../../../../src/gl/material/programs';
 import { MAX_LIGHTS } from '../../../../src/gl/material/constants';
-import { DEFAULT_MATERIAL_UNIFORMS, buildMaterialShaders, cachedMaterialCount, getMaterialProgram, setMaterialUniforms } from '../../../../src/gl/material/programs';
+import {
+  DEFAULT_MATERIAL_UNIFORMS,
+  buildMaterialShaders,
+  cachedMaterialCount,
+  getMaterialProgram,
+  setMaterialUniforms,
+} from '../../../../src/gl/material/programs';
 import { GLSL_VERSION_LINE } from '../../../../src/gl/core/shaderLoader';
 import { makeVariant } from '../../../../src/gl/material/variants';
 
@@ -57,7 +63,12 @@ describe('setMaterialUniforms', () => {
     expect((u.uAlbedo!.value as THREE.Vector3).toArray()).toEqual([0.9, 0.5, 0.1]);
     expect([u.uMetallic!.value, u.uRoughness!.value, u.uExposure!.value, u.uToneMapping!.value, u.uLightCount!.value]).toEqual([0.25, 0.6, -1, 1, 2]);
     const irradiance = (u.uLightIrradiance!.value as THREE.Vector3[]).map((x) => x.toArray());
-    expect(irradiance).toEqual([[4, 2, 1], [0, 2, 0], [0, 0, 0], [0, 0, 0]]);
+    expect(irradiance).toEqual([
+      [4, 2, 1],
+      [0, 2, 0],
+      [0, 0, 0],
+      [0, 0, 0],
+    ]);
     expect((u.uLightDirection!.value as THREE.Vector3[])[0]!.toArray()).toEqual([0, 0, 2]);
   });
 
@@ -87,7 +98,13 @@ describe('energy texture', () => {
     const table = energyTable('schlick-ggx');
     const data = energyTextureData('schlick-ggx');
     expect(data.length).toBe(ENERGY_LUT_SIZE * ENERGY_LUT_SIZE * 2);
-    for (const [i, j] of [[0, 0], [5, 0], [0, 7], [ENERGY_LUT_SIZE - 1, ENERGY_LUT_SIZE - 1], [17, 30]] as const) {
+    for (const [i, j] of [
+      [0, 0],
+      [5, 0],
+      [0, 7],
+      [ENERGY_LUT_SIZE - 1, ENERGY_LUT_SIZE - 1],
+      [17, 30],
+    ] as const) {
       const E = table.E[j * ENERGY_LUT_SIZE + i]!;
       expect(data[(j * ENERGY_LUT_SIZE + i) * 2]).toBe(Math.fround(E));
       expect(data[(j * ENERGY_LUT_SIZE + i) * 2 + 1]).toBe(Math.fround(1 - E));
@@ -100,7 +117,15 @@ describe('energy texture', () => {
 
   it('is an NxN RG float texture with nearest filtering, one per geometry', () => {
     const t = getEnergyTexture('smith-separable');
-    expect([t.image.width, t.image.height, t.format, t.type, t.minFilter, t.magFilter, t.generateMipmaps]).toEqual([ENERGY_LUT_SIZE, ENERGY_LUT_SIZE, THREE.RGFormat, THREE.FloatType, THREE.NearestFilter, THREE.NearestFilter, false]);
+    expect([t.image.width, t.image.height, t.format, t.type, t.minFilter, t.magFilter, t.generateMipmaps]).toEqual([
+      ENERGY_LUT_SIZE,
+      ENERGY_LUT_SIZE,
+      THREE.RGFormat,
+      THREE.FloatType,
+      THREE.NearestFilter,
+      THREE.NearestFilter,
+      false,
+    ]);
     expect(getEnergyTexture('smith-separable')).toBe(t);
     expect(getEnergyTexture('schlick-ggx')).not.toBe(t);
   });

@@ -42,7 +42,7 @@ describe('the variant table (src/state/material.ts VARIANT_TABLE)', () => {
     for (const row of VARIANT_ROWS) expect(row.param.type, row.param.name).toBe(row.kind === 'flag' ? 'boolean' : 'enum');
   });
 
-  it('maps a widget\'s parameters to the variant of its table fields, a hovered term overriding the view', () => {
+  it("maps a widget's parameters to the variant of its table fields, a hovered term overriding the view", () => {
     const params = { ...defaults(MATERIAL_SCHEMA), geometry: 'smith-separable' as const, termG: false, roughness: 0.9 };
     const v = variantFromParams(params);
     expect(v).toEqual({ ...DEFAULT_VARIANT, geometry: 'smith-separable', termG: false });
@@ -53,11 +53,22 @@ describe('the variant table (src/state/material.ts VARIANT_TABLE)', () => {
 describe('DEFAULT_VARIANT', () => {
   it('is the TS reference model with every term on, no view, no mistake: the schema defaults', () => {
     expect(variantModel(DEFAULT_VARIANT)).toEqual(DEFAULT_MODEL);
-    expect([DEFAULT_VARIANT.termD, DEFAULT_VARIANT.termG, DEFAULT_VARIANT.termF, DEFAULT_VARIANT.termDiffuse, DEFAULT_VARIANT.termSpecular]).toEqual([true, true, true, true, true]);
+    expect([DEFAULT_VARIANT.termD, DEFAULT_VARIANT.termG, DEFAULT_VARIANT.termF, DEFAULT_VARIANT.termDiffuse, DEFAULT_VARIANT.termSpecular]).toEqual([
+      true,
+      true,
+      true,
+      true,
+      true,
+    ]);
     expect(DEFAULT_VARIANT.view).toBe('none');
     expect(DEFAULT_VARIANT.shading).toBe('cook-torrance');
     expect(DEFAULT_VARIANT.precision).toBe('highp');
-    expect([DEFAULT_VARIANT.mistakeLinearRoughness, DEFAULT_VARIANT.mistakeNoFresnel, DEFAULT_VARIANT.mistakeZeroF0, DEFAULT_VARIANT.mistakeBakedLighting]).toEqual([false, false, false, false]);
+    expect([
+      DEFAULT_VARIANT.mistakeLinearRoughness,
+      DEFAULT_VARIANT.mistakeNoFresnel,
+      DEFAULT_VARIANT.mistakeZeroF0,
+      DEFAULT_VARIANT.mistakeBakedLighting,
+    ]).toEqual([false, false, false, false]);
     expect(DEFAULT_VARIANT.normalMap).toBe('none');
     expect(variantFromParams(defaults(MATERIAL_SCHEMA))).toEqual(DEFAULT_VARIANT);
   });
@@ -108,7 +119,8 @@ describe('variantKey', () => {
 describe('variantDefines', () => {
   it('gives every define a 0/1 flag or a vocabulary symbol', () => {
     for (const v of coveredVariants())
-      for (const [name, value] of Object.entries(variantDefines(v))) expect(value === '0' || value === '1' || value in VARIANT_VOCABULARY_DEFINES, `${name}=${value}`).toBe(true);
+      for (const [name, value] of Object.entries(variantDefines(v)))
+        expect(value === '0' || value === '1' || value in VARIANT_VOCABULARY_DEFINES, `${name}=${value}`).toBe(true);
   });
 
   it('keeps symbol ids distinct within each choice', () => {
@@ -124,7 +136,8 @@ describe('variantDefines', () => {
 
   it('names only defines some shader reads (no dead switch)', () => {
     const all = Object.values(SHADER_FILES).join('\n');
-    for (const name of Object.keys(variantDefines(DEFAULT_VARIANT))) expect(all.match(new RegExp(`#(?:el)?if[^\\n]*\\b${name}\\b`, 'g'))?.length ?? 0, name).toBeGreaterThan(0);
+    for (const name of Object.keys(variantDefines(DEFAULT_VARIANT)))
+      expect(all.match(new RegExp(`#(?:el)?if[^\\n]*\\b${name}\\b`, 'g'))?.length ?? 0, name).toBeGreaterThan(0);
   });
 
   it('passes the precision as the stage precision, not as a define', () => {
