@@ -28,12 +28,11 @@ import { PbrElement, defineWidget } from '../base/element';
 import { buildControlPanel, schemaControl, type Control } from '../base/controls';
 import { downloadText } from '../base/download';
 import { PLOT_STYLES, WIDGET_STYLES } from '../base/styles';
-import { svgEl } from '../base/svg';
 import { ComparePicker, Comparison } from './compare';
 import { followedPick, lobeOfPick } from './follow-pick';
 import type { ThetaInput } from './interaction';
 import { PolarLobeView } from './polar-view';
-import { legendItems, readoutHtml, type LobeElementReadout, type LobeViewState } from './readout';
+import { legendElements, readoutHtml, type LobeElementReadout, type LobeViewState } from './readout';
 import { LOBE_TEMPLATE } from './template';
 import { Lobe3dView, key3dCss, type Lobe3dState } from './view3d';
 import STYLES from './styles.css?inline';
@@ -244,21 +243,9 @@ export class PbrLobe extends PbrElement<LobeSchema> {
     const state: LobeViewState = { scale: this.store.values.scale, pickedLight: this.pickedLight };
     this.polarView.render(plot, state);
     this.view3d.render(plot, state);
-    this.renderLegend(plot);
+    this.els.legend.replaceChildren(...legendElements(plot));
     setHtml(this.els.readout, readoutHtml(plot));
     return plot;
-  }
-
-  private renderLegend(plot: LobePlot): void {
-    this.els.legend.replaceChildren(
-      ...legendItems(plot).map(([cls, text]) => {
-        const li = document.createElement('li');
-        const sw = svgEl('svg', { viewBox: '0 0 30 10', 'aria-hidden': 'true' });
-        svgEl('line', { x1: 0, y1: 5, x2: 30, y2: 5, class: `curve ${cls}` }, sw);
-        li.append(sw, document.createTextNode(text));
-        return li;
-      }),
-    );
   }
 
   // ---- the DOM parts -------------------------------------------------------------------------

@@ -7,6 +7,7 @@ import { escapeHtml, sig, signed } from '../../format';
 import { describeModel, lobeReadout, RAD_TO_DEG, type LobePlot, type LobeReadout } from '../../plots/lobe-plot';
 import { radialAxis } from '../../plots/polar';
 import { signedIncidenceAngle, type LobeMesh } from '../../plots/lobe3d';
+import { svgEl } from '../base/svg';
 
 export interface LobeElementReadout extends LobeReadout {
   scale: 'linear' | 'log';
@@ -67,6 +68,17 @@ export function legendItems(plot: LobePlot): [string, string][] {
   items.push(['ray-mirror', plot.input.phiDeg === 0 ? 'mirror direction' : 'mirror, projected']);
   items.push(['ray-peak', 'peak of the total']);
   return items;
+}
+
+/** The legend's list items: a swatch of each curve's line style and its name. */
+export function legendElements(plot: LobePlot): HTMLLIElement[] {
+  return legendItems(plot).map(([cls, text]) => {
+    const li = document.createElement('li');
+    const sw = svgEl('svg', { viewBox: '0 0 30 10', 'aria-hidden': 'true' });
+    svgEl('line', { x1: 0, y1: 5, x2: 30, y2: 5, class: `curve ${cls}` }, sw);
+    li.append(sw, document.createTextNode(text));
+    return li;
+  });
 }
 
 /** The polar plot's title and description, which follow the state. */
