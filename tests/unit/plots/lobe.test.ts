@@ -1,5 +1,6 @@
 import { describe, expect, test } from 'vitest';
-import { evaluateBrdf, directionalAlbedo, blinnPhongSpecularColor, type Material, type Vec3 } from '../../../src/brdf';
+import { DEG, gold, params, plastic } from './lobeFixtures';
+import { evaluateBrdf, directionalAlbedo, blinnPhongSpecularColor, type Vec3 } from '../../../src/brdf';
 import {
   findPeak,
   lobeAtAngle,
@@ -14,22 +15,6 @@ import {
 } from '../../../src/plots/lobe';
 import { buildLobePlot, lobeReadout } from '../../../src/plots/lobe-plot';
 import { luminance } from '../../../src/color/luminance';
-
-const DEG = Math.PI / 180;
-const gold: Material = { albedo: [1, 0.78, 0.34], metallic: 1, roughness: 0.4 };
-const plastic: Material = { albedo: [0.2, 0.5, 0.8], metallic: 0, roughness: 0.5 };
-
-function params(over: Partial<LobeParams> = {}): LobeParams {
-  return {
-    material: gold,
-    lobe: lobeModel({ geometry: 'smith-height-correlated' }),
-    thetaV: 40 * DEG,
-    phi: 0,
-    quantity: 'fr-cos',
-    channel: 'luminance',
-    ...over,
-  };
-}
 
 /** The test's own construction of the directions: n = +z, v in the x-z plane on the x < 0 side. */
 function expectedLobe(p: LobeParams, t: number) {

@@ -4,31 +4,16 @@
  * peak vertex lies where the 2D readout puts the peak, within the grid's resolution.
  */
 import { describe, expect, test } from 'vitest';
-import { evaluateBrdf, type Material, type Vec3 } from '../../../src/brdf';
+import { DEG, params, plastic } from './lobeFixtures';
+import { evaluateBrdf, type Vec3 } from '../../../src/brdf';
 import { lobeModel, type LobeParams } from '../../../src/plots/lobe';
 import { buildLobeMesh, gridIndices, signedIncidenceAngle, LOBE3D_ROWS, LOBE3D_COLS } from '../../../src/plots/lobe3d';
 import { buildLobePlot, lobeReadout } from '../../../src/plots/lobe-plot';
 import { radialAxis } from '../../../src/plots/polar';
 
-const DEG = Math.PI / 180;
-const gold: Material = { albedo: [1, 0.78, 0.34], metallic: 1, roughness: 0.4 };
-const plastic: Material = { albedo: [0.2, 0.5, 0.8], metallic: 0, roughness: 0.5 };
-
 // Rec. 709 luminance of linear RGB (ITU-R BT.709-6), the lobe's default channel, written out here
 // so the test does not borrow the module's own helper.
 const Y = (c: Vec3) => 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
-
-function params(over: Partial<LobeParams> = {}): LobeParams {
-  return {
-    material: gold,
-    lobe: lobeModel({ geometry: 'smith-height-correlated' }),
-    thetaV: 40 * DEG,
-    phi: 0,
-    quantity: 'fr-cos',
-    channel: 'luminance',
-    ...over,
-  };
-}
 
 /** The test's own grid direction (row i, column j) and reference value there. */
 function expected(p: LobeParams, i: number, j: number, rows: number, cols: number) {
