@@ -7,6 +7,7 @@ import type { PbrMaterial } from '../../src/widgets/material/element.ts';
 import { expect, test, type Page } from '@playwright/test';
 import type { BrdfTerms, Material, Model, Vec3 } from '../../src/brdf/index.ts';
 import { MIN_ROUGHNESS_MEDIUMP } from '../../src/brdf/constants.ts';
+import { srgbToLinear } from '../../src/color/srgb.ts';
 import { canvasPixels, captureConsole, expectRendered, waitIdle } from './helpers';
 
 const deg = Math.PI / 180;
@@ -42,6 +43,102 @@ async function reference(
 
 async function readout(page: Page, sel: string) {
   return page.evaluate((s) => JSON.parse(JSON.stringify(document.querySelector<PbrMaterial>(s)!.readout)), sel);
+}
+
+/** A widget's canvas as the page shows it: RGBA bytes, top row first. */
+interface CanvasImage {
+  width: number;
+  height: number;
+  data: number[];
+}
+
+async function canvasImage(page: Page, sel: string): Promise<CanvasImage> {
+  return page.evaluate((s) => {
+    const canvas = document.querySelector<PbrMaterial>(s)!.canvas;
+    const { width, height, data } = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height);
+    return { width, height, data: Array.from(data) };
+  }, sel);
+}
+
+const rgbAt = (img: CanvasImage, i: number, j: number): Vec3 => {
+  const k = 4 * (j * img.width + i);
+  return [img.data[k]!, img.data[k + 1]!, img.data[k + 2]!];
+};
+
+/** The pixel whose R + G + B is largest (the first such, in row order). */
+function brightestPixel(img: CanvasImage): [number, number] {
+  let best: [number, number] = [0, 0];
+  let max = -1;
+  for (let j = 0; j < img.height; j++) {
+    for (let i = 0; i < img.width; i++) {
+      const [r, g, b] = rgbAt(img, i, j);
+      if (r + g + b > max) [max, best] = [r + g + b, [i, j]];
+    }
+  }
+  return best;
+}
+
+/**
+ * Pick the centre of device pixel (i, j), where the fragment shader evaluated it: pickAt (what a
+ * click calls) in CSS pixels, so the pick's ray is the pixel's and not a click's whole-pixel
+ * position, a pixel corner, half a pixel away.
+ */
+async function pickPixel(page: Page, sel: string, i: number, j: number) {
+  return page.evaluate(
+    ([s, i, j]) => {
+      const el = document.querySelector<PbrMaterial>(s)!;
+      const box = el.canvas.getBoundingClientRect();
+      el.pickAt(((i + 0.5) * box.width) / el.canvas.width, ((j + 0.5) * box.height) / el.canvas.height);
+      return JSON.parse(JSON.stringify(el.readout.pick));
+    },
+    [sel, i, j] as const,
+  );
+}
+
+/** Along the row of `peak`, rightwards, the first pixel whose radiance (from its green byte) is below `fraction` of the peak's. */
+function pixelBelow(img: CanvasImage, peak: [number, number], fraction: number): number {
+  const radiance = (i: number) => srgbToLinear(rgbAt(img, i, peak[1])[1] / 255);
+  let i = peak[0] + 1;
+  while (i < img.width - 1 && radiance(i) >= fraction * radiance(peak[0])) i++;
+  return i;
+}
+
+/**
+ * The radiances an 8-bit channel of a picture drawn with tone mapping 'none' stands for, given a
+ * tolerance in quantisation steps: that shader writes encodeSRGB(clamp(L 2^EV, 0, 1))
+ * (shaders/color/toneMapping.glsl), so L lies in srgbToLinear((byte -+ steps) / 255) / 2^EV.
+ */
+function radianceOfByte(byte: number, exposureEv: number, steps: number): [number, number] {
+  const decode = (x: number) => srgbToLinear(Math.min(1, Math.max(0, x / 255))) / 2 ** exposureEv;
+  return [decode(byte - steps), decode(byte + steps)];
+}
+
+/**
+ * How far, in 8-bit steps, a pick's radiance may sit from the byte the picture shows near the
+ * sphere's centre. Rounding to the nearest byte takes half a step (GL ES 3.0, "Conversion from
+ * floating-point to normalized fixed-point", prefers the nearest of the two neighbours). The
+ * other half is for what the two evaluate differently. The GPU shades the 96 x 64 mesh, whose
+ * triangles lie up to (a^2 + b^2) / 8 = 8.4e-4 inside the unit sphere (cells of a = 2 pi / 96
+ * by b = pi / 64), so a camera ray at angle psi to the normal meets it where the normal is off
+ * the sphere's by < 8.4e-4 psi. On this 300-pixel canvas a pixel turns the normal by 0.0064 rad
+ * and the ray by 0.0018, so psi < 0.033 rad within 4 pixels of the centre: < 2.8e-5 rad, which
+ * moves D by at most |d ln D / d theta| = 2 / alpha times that, 0.7%. A relative change e moves
+ * an sRGB byte d by (d + 14) e / 2.4 (the encoding's power 1 / 2.4): off the highlight, below a
+ * tenth of an unclipped peak (under 0.1, bytes below 90), that is under 0.3 of a step; at the
+ * peak (psi < 0.012 rad: 0.25%) under 0.3 of a step for any byte. Float32 rounds n and h by
+ * ~1e-7 rad (D takes |n x h|^2, not 1 - (n.h)^2, so nothing cancels): (2 / alpha) 1e-7, nothing.
+ */
+const PIXEL_STEPS = 1;
+
+/** The pick's radiance against the picture's at one pixel, every channel, within PIXEL_STEPS. */
+function expectRadianceOfPixel(radiance: Vec3, img: CanvasImage, [i, j]: [number, number], exposureEv: number): void {
+  const bytes = rgbAt(img, i, j);
+  for (let c = 0; c < 3; c++) {
+    const [lo, hi] = radianceOfByte(bytes[c]!, exposureEv, PIXEL_STEPS);
+    const at = `pixel (${i}, ${j}) channel ${c}: byte ${bytes[c]}`;
+    expect(radiance[c], at).toBeGreaterThanOrEqual(lo);
+    expect(radiance[c], at).toBeLessThanOrEqual(hi);
+  }
 }
 
 test.describe('equation links', () => {
@@ -179,6 +276,50 @@ test.describe('pixel picking', () => {
     // F = F0 (the mistake) at every angle: 0.04 for this dielectric.
     for (let i = 0; i < 3; i++) expect(pick.terms.F[i]).toBe(pick.terms.F0[i]);
     expect(pick.terms.F0[0]).toBeCloseTo(0.04, 12);
+  });
+
+  test("a picked pixel's radiance is the picture's at mediump, at the highlight and off it", async ({ page }) => {
+    await page.goto('/tests/e2e/fixtures/two.html');
+    await waitIdle(page);
+    // Roughness 0 at mediump is drawn at mediump's floor, alpha = 0.089^2 = 0.0079: the highlight
+    // is a few pixels wide, and a pick at highp's floor (alpha = 1e-4) differs there by orders of
+    // magnitude. The light sits behind the camera (azimuth and elevation 0, the camera's), so the
+    // highlight is at the centre of the sphere, where the mesh the GPU shades and the analytic
+    // sphere the pick intersects agree best (see PIXEL_STEPS). Tone mapping 'none' keeps the
+    // picture invertible below 1: the peak radiance is about F0 D(0) / 4 = 0.04 / (4 pi alpha^2)
+    // = 51 times the irradiance, so light intensity 1 and exposure -6 EV (1 / 64) keep it under 1.
+    const ev = -6;
+    await page.evaluate((ev) => {
+      const a = document.querySelector('#a')!;
+      const attrs = {
+        precision: 'mediump',
+        roughness: '0',
+        'tone-mapping': 'none',
+        exposure: `${ev}`,
+        'light-intensity': '1',
+        'light-azimuth': '0',
+        'light-elevation': '0',
+      };
+      for (const [name, value] of Object.entries(attrs)) a.setAttribute(name, value);
+    }, ev);
+    await waitIdle(page);
+    const img = await canvasImage(page, '#a');
+    const peak = brightestPixel(img);
+    expect(Math.max(...rgbAt(img, ...peak)), 'the highlight is not clipped').toBeLessThan(255);
+    // The estimate of PIXEL_STEPS holds within 4 pixels of the centre: the peak is one of the
+    // pixels beside it (the highlight's exact centre is the canvas's, a pixel corner).
+    expect(Math.abs(peak[0] + 0.5 - img.width / 2)).toBeLessThanOrEqual(1);
+    expect(Math.abs(peak[1] + 0.5 - img.height / 2)).toBeLessThanOrEqual(1);
+    // Off the highlight: where the picture's radiance has fallen below a tenth of the peak's; the
+    // specular is still most of it there, so the floor still matters.
+    const off: [number, number] = [pixelBelow(img, peak, 0.1), peak[1]];
+    expect(off[0] - peak[0]).toBeLessThanOrEqual(3);
+    for (const pixel of [peak, off]) {
+      const pick = await pickPixel(page, '#a', ...pixel);
+      expect(pick.terms.alpha).toBe(MIN_ROUGHNESS_MEDIUMP ** 2);
+      expect(pick.terms.specular[1]).toBeGreaterThan(pick.terms.diffuse[1]);
+      expectRadianceOfPixel(pick.radiance, img, pixel, ev);
+    }
   });
 
   test('picking follows the material: a new roughness updates the terms at the same point', async ({ page }) => {

@@ -4,8 +4,9 @@
  */
 import type { BrdfTerms, BrdfValue, LessonSwitches, Material, ResolvedModel, Vec3 } from '../../brdf/index';
 import { alphaFromRoughness, directionalReflectance, evaluateBlinnPhong, evaluateLessonTerms, roughnessFloor } from '../../brdf/index';
-import { directionFromAngles } from '../../gl/material/view';
-import { materialFromParams, modelFromParams } from '../../gl/material/params';
+import { dot, normalize } from '../../brdf/vec3';
+import type { DirectionalLight } from '../../gl/material/programs';
+import { materialFromParams, modelFromParams, uniformsFromParams } from '../../gl/material/params';
 import type { LinkableTerm, MaterialParams } from '../../state/material';
 import { valueTable, type TableRow } from '../base/table';
 
@@ -36,6 +37,13 @@ export interface PickDetail {
    * reflects toward the viewer (energy conservation: <= 1), from the TS reference.
    */
   reflectance: Vec3;
+  /**
+   * The radiance the picture shows at this point before exposure, tone mapping and encoding:
+   * L_out = sum_i f_r(v, l_i) E_i (n.l_i) over every light of the scene. Like the terms, at the
+   * geometric normal with the material's albedo and without a debug view (a normal map, the
+   * baked-lighting mistake or a term shown alone change the picture, not this).
+   */
+  radiance: Vec3;
 }
 
 /** Where a pick hit the surface (canvas position, the point, its normal and view direction). */
@@ -65,6 +73,25 @@ export function lessonSwitches(p: MaterialParams): LessonSwitches {
 const ZERO: Vec3 = [0, 0, 0];
 
 /**
+ * L_out = sum_i f_r(v, l_i) E_i (n.l_i), E_i = colour x intensity (the irradiance at normal
+ * incidence), as shaders/material.frag sums it (src/gl/material/programs.ts gives E_i). A light at
+ * or below the horizon adds nothing (the BRDF is zero there, and the shader skips it).
+ */
+export function pickRadiance(brdf: (toLight: Vec3) => BrdfValue, n: Vec3, lights: readonly DirectionalLight[]): Vec3 {
+  let sum = ZERO;
+  for (const light of lights) {
+    const l = normalize(light.direction);
+    const NdotL = l ? dot(n, l) : 0;
+    if (!l || !(NdotL > 0)) continue;
+    const { diffuse: d, specular: s } = brdf(l);
+    const [r, g, b] = light.color;
+    const k = light.intensity * NdotL;
+    sum = [sum[0] + (d[0] + s[0]) * r * k, sum[1] + (d[1] + s[1]) * g * k, sum[2] + (d[2] + s[2]) * b * k];
+  }
+  return sum;
+}
+
+/**
  * The pick of one point under the current parameters, as the picture computes it: the lesson's
  * term switches and mistakes and the precision's roughness floor (src/brdf/lesson.ts). R(v), the slow part, depends only on the
  * material, the model, the shading and the point's n and v (not on the lights or the display),
@@ -76,7 +103,8 @@ export class PickEvaluator {
   evaluate(hit: PickHit, p: MaterialParams): PickDetail {
     const material = materialFromParams(p);
     const model = modelFromParams(p);
-    const l = directionFromAngles(p.lightAzimuth, p.lightElevation);
+    const lights = uniformsFromParams(p).lights; // the picture's lights (element.ts applyToView)
+    const l = lights[0]!.direction; // the key light
     const switches = lessonSwitches(p);
     const terms = evaluateLessonTerms(material, hit.n, hit.v, l, model, switches);
     const shading = p.shading;
@@ -90,7 +118,8 @@ export class PickEvaluator {
       return t ? { diffuse: t.diffuse, specular: t.specular } : { diffuse: ZERO, specular: ZERO };
     };
     const reflectance = this.reflectance(brdf, material, model, shading, switches, hit.n, hit.v);
-    return { canvas: { x: hit.x, y: hit.y }, point: hit.point, n: hit.n, v: hit.v, l, material, model, shading, terms, lobes: brdf(l), reflectance };
+    const radiance = pickRadiance(brdf, hit.n, lights);
+    return { canvas: { x: hit.x, y: hit.y }, point: hit.point, n: hit.n, v: hit.v, l, material, model, shading, terms, lobes: brdf(l), reflectance, radiance };
   }
 
   private reflectance(
