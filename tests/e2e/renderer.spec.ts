@@ -4,8 +4,25 @@
  * pixel ratio and resize followed, a lost context restored without a reload.
  */
 import type { PbrMaterial } from '../../src/widgets/material/element.ts';
-import { expect, test } from '@playwright/test';
+import { expect, test, type Page } from '@playwright/test';
 import { canvasPixels, captureConsole, contextCounts, countContexts, expectRendered, stats, waitIdle } from './helpers';
+
+/**
+ * Below the two materials of two.html, a compact 3D lobe (drawn with the shared context: stats key
+ * 'lobe3d-3d') and a compact 2D-only one (no GL); the viewport grows so that all are in view.
+ */
+async function addLobes(page: Page): Promise<void> {
+  await page.evaluate(() => {
+    document
+      .querySelector('main')!
+      .insertAdjacentHTML('beforeend', '<pbr-lobe id="lobe3d" view="3d" compact></pbr-lobe><pbr-lobe id="lobe2d" compact></pbr-lobe>');
+  });
+  const height = await page.evaluate(() => document.documentElement.scrollHeight);
+  await page.setViewportSize({ width: page.viewportSize()!.width, height });
+}
+
+/** The widgets of two.html plus addLobes that draw with the shared context. */
+const GL_WIDGETS = ['#a', '#b', '#lobe3d'];
 
 test('zero draw calls while nothing changes', async ({ page }) => {
   await page.goto('/tests/e2e/fixtures/two.html');
@@ -165,7 +182,9 @@ test('a lost WebGL context is restored without a reload and every widget redrawn
   await countContexts(page);
   const log = captureConsole(page);
   await page.goto('/tests/e2e/fixtures/two.html');
+  await addLobes(page);
   const before = await waitIdle(page);
+  expect(before.perWidget['lobe3d-3d']!.frames, 'the 3D lobe drew before the loss').toBeGreaterThan(0);
   await page.evaluate(() => {
     (window as unknown as { __sameDocument: boolean }).__sameDocument = true;
   });
@@ -175,8 +194,17 @@ test('a lost WebGL context is restored without a reload and every widget redrawn
     (window as unknown as { __lose: WEBGL_lose_context }).__lose.loseContext();
   });
   await expect.poll(async () => (await stats(page)).contextLosses).toBe(1);
-  // Every widget says so while it waits.
-  for (const id of ['#a', '#b']) await expect(page.locator(id).locator('.messages')).toContainText('The graphics context was lost; restoring');
+  // Every widget that draws with the context says so while it waits, the 3D lobe too; the
+  // 2D-only lobe draws no GL and has nothing to say.
+  const restoring = 'The graphics context was lost; restoring';
+  for (const id of GL_WIDGETS) await expect(page.locator(id).locator('.messages')).toContainText(restoring);
+  await expect(page.locator('#lobe2d').locator('.messages')).toBeHidden();
+  // Switched to 2D the lobe uses no GL and the message goes; back in 3D it comes back.
+  const lobeView = (mode: string) => page.evaluate((m) => document.querySelector('#lobe3d')!.setAttribute('view', m), mode);
+  await lobeView('2d');
+  await expect(page.locator('#lobe3d').locator('.messages')).toBeHidden();
+  await lobeView('3d');
+  await expect(page.locator('#lobe3d').locator('.messages')).toContainText(restoring);
   // A change while the context is lost must not throw and must show after the restore.
   await page.evaluate(() => {
     document.querySelector<PbrMaterial>('#a')!.roughness = 0.8;
@@ -184,11 +212,10 @@ test('a lost WebGL context is restored without a reload and every widget redrawn
   await page.evaluate(() => (window as unknown as { __lose: WEBGL_lose_context }).__lose.restoreContext());
   await expect.poll(async () => (await stats(page)).contextRestores).toBe(1);
   const after = await waitIdle(page);
-  expect(after.perWidget['a']!.frames).toBeGreaterThan(before.perWidget['a']!.frames);
-  expect(after.perWidget['b']!.frames).toBeGreaterThan(before.perWidget['b']!.frames);
+  for (const key of ['a', 'b', 'lobe3d-3d']) expect(after.perWidget[key]!.frames, `${key} redrawn`).toBeGreaterThan(before.perWidget[key]!.frames);
   await expectRendered(page, '#a');
   await expectRendered(page, '#b');
-  for (const id of ['#a', '#b']) await expect(page.locator(id).locator('.messages')).toBeHidden();
+  for (const id of [...GL_WIDGETS, '#lobe2d']) await expect(page.locator(id).locator('.messages')).toBeHidden();
   expect(await page.evaluate(() => (window as unknown as { __sameDocument?: boolean }).__sameDocument)).toBe(true);
   expect((await contextCounts(page)).webgl).toBe(1);
   expect(log.errors).toEqual([]);
@@ -198,17 +225,24 @@ test('a context that never comes back: after a wait every widget offers a retry,
   await countContexts(page);
   const log = captureConsole(page);
   await page.goto('/tests/e2e/fixtures/two.html');
+  await addLobes(page);
   const before = await waitIdle(page);
   await page.evaluate(() => window.__pbrRenderer!.renderer.getContext().getExtension('WEBGL_lose_context')!.loseContext());
-  // Never restored: after CONTEXT_RESTORE_WAIT_MS (3 s) the message changes and offers a button.
-  const retry = page.locator('#b').getByRole('button', { name: 'Start the graphics again' });
-  await expect(retry).toBeVisible({ timeout: 10_000 });
-  await expect(page.locator('#a').locator('.messages')).toContainText('has not come back');
-  await retry.focus();
+  // Never restored: after CONTEXT_RESTORE_WAIT_MS (3 s) the message changes and offers a button,
+  // on every widget that draws with the context (the 3D lobe too), not on the 2D-only lobe.
+  const retryOn = (id: string) => page.locator(id).getByRole('button', { name: 'Start the graphics again' });
+  await expect(retryOn('#b')).toBeVisible({ timeout: 10_000 });
+  for (const id of GL_WIDGETS) {
+    await expect(page.locator(id).locator('.messages')).toContainText('has not come back');
+    await expect(retryOn(id)).toBeVisible();
+  }
+  await expect(page.locator('#lobe2d').locator('.messages')).toBeHidden();
+  // The 3D lobe's button restarts the graphics of the whole page.
+  await retryOn('#lobe3d').focus();
   await page.keyboard.press('Enter');
-  for (const id of ['#a', '#b']) await expect(page.locator(id).locator('.messages')).toBeHidden();
+  for (const id of GL_WIDGETS) await expect(page.locator(id).locator('.messages')).toBeHidden();
   const after = await waitIdle(page);
-  expect(after.perWidget['a']!.frames).toBeGreaterThan(before.perWidget['a']!.frames);
+  for (const key of ['a', 'b', 'lobe3d-3d']) expect(after.perWidget[key]!.frames, `${key} redrawn`).toBeGreaterThan(before.perWidget[key]!.frames);
   await expectRendered(page, '#a');
   await expectRendered(page, '#b');
   expect(after.contexts, 'a new context').toBe(2);

@@ -90,7 +90,7 @@ export class PbrLobe extends PbrElement<LobeSchema> {
       thetaTo: (deg, source) => this.setTheta(deg, source),
     };
     this.polarView = new PolarLobeView(this.els.plot, theta);
-    this.view3d = new Lobe3dView(q<HTMLElement>('.view3d'), () => this.renderId);
+    this.view3d = new Lobe3dView(q<HTMLElement>('.view3d'), this);
     for (const m of VIEW_MODES) this.els.viewSelect.add(new Option(m.label, m.value));
     this.els.viewSelect.addEventListener('change', () => this.setAttribute('view', this.els.viewSelect.value));
     q<HTMLButtonElement>('.csv').addEventListener('click', () => this.downloadCsv());

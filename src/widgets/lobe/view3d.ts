@@ -5,10 +5,11 @@
  * which it does not show), and asks the renderer for a draw only then or when the camera moves:
  * zero draws while idle. It registers with the page renderer only while it is shown (a 2D-only
  * lobe makes no WebGL context), so it keeps its own registration rather than the base's
- * RendererHandle, which follows the element's connection.
+ * RendererHandle, which follows the element's connection; like RendererHandle, it tells its
+ * element about the shared context while registered (the lost-context message and its retry).
  */
 import type { WebGLRenderer } from 'three';
-import { getPageRenderer, type ClientHandle, type RenderClient } from '../../gl/core/renderer';
+import { getPageRenderer, type ClientHandle, type ContextState, type RenderClient } from '../../gl/core/renderer';
 import { RELEASE_DELAY_MS } from '../base/renderer';
 import { ARROW_COLOURS, Lobe3dScene, SURFACE_COLOR_MAP } from '../../gl/lobe3d/scene';
 import { colorMapCss } from '../../color/colorMaps';
@@ -33,6 +34,12 @@ export interface Lobe3dState {
   rebuilds: number;
 }
 
+/** What the view needs of its element: the stats key it extends, and where the context's state goes. */
+export interface Lobe3dOwner {
+  readonly renderId: string;
+  contextStateChanged(state: ContextState): void;
+}
+
 /** Wrap an angle in degrees into [-180, 180). */
 function wrapAzimuth(deg: number): number {
   return ((((deg + 180) % 360) + 360) % 360) - 180;
@@ -51,11 +58,12 @@ export class Lobe3dView implements LobeView, RenderClient, OrbitTarget {
   private elevation = 25;
   private rebuilds = 0;
   private releaseTimer: ReturnType<typeof setTimeout> | undefined;
+  private unlistenContext: (() => void) | null = null;
 
-  /** `host` holds the canvas; `ownerId` gives the element's renderId. */
+  /** `host` holds the canvas; `owner` is the element (its renderId, and where context messages go). */
   constructor(
     private readonly host: HTMLElement,
-    private readonly ownerId: () => string,
+    private readonly owner: Lobe3dOwner,
   ) {
     this.canvas = host.querySelector('canvas')!;
     installOrbitPointer(this.canvas, this);
@@ -76,14 +84,29 @@ export class Lobe3dView implements LobeView, RenderClient, OrbitTarget {
       }, RELEASE_DELAY_MS);
     }
     if (on && !this.handle) {
-      this.renderId = `${this.ownerId()}-3d`;
+      this.renderId = `${this.owner.renderId}-3d`;
       this.handle = getPageRenderer().register(this);
+      this.followContext(true);
       if (this.last) this.render(this.last.plot, this.last.state);
       this.handle.invalidate();
     } else if (!on && this.handle) {
       this.handle.dispose();
       this.handle = null;
+      this.followContext(false);
     }
+  }
+
+  /**
+   * While shown, tell the owner the shared context's state, now and at each change; hidden, the
+   * view uses no GL, so 'ok' (a 2D-only lobe has nothing to say about the context).
+   */
+  private followContext(on: boolean): void {
+    this.unlistenContext?.();
+    this.unlistenContext = null;
+    const page = getPageRenderer();
+    const tell = (state: ContextState) => this.owner.contextStateChanged(state);
+    if (on) this.unlistenContext = page.onContextState(tell);
+    tell(on ? page.context : 'ok');
   }
 
   render(plot: LobePlot, state: LobeViewState): void {
