@@ -31,4 +31,7 @@ export default defineConfig(({ command }) => ({
   },
   // three.js alone is ~600 kB minified; one shared chunk for every page is the point.
   build: { target: 'es2022', chunkSizeWarningLimit: 800 },
+  // The environments' worker (src/gl/ibl/environment.worker.ts) as an ES module, so each EXR
+  // stays a chunk of its own that the worker imports only when asked for it.
+  worker: { format: 'es' },
 }));

@@ -40,6 +40,8 @@ function declarations(): Plugin {
  */
 export default defineConfig({
   publicDir: false,
+  // Asset URLs (the environments' worker) relative to the module that names them, so the folder works wherever it is copied.
+  base: './',
   // Lit's production build (its development build warns in the console).
   resolve: { conditions: ['module', 'browser', 'production'] },
   plugins: [declarations()],
@@ -50,4 +52,6 @@ export default defineConfig({
     lib: { entry: 'src/widgets/index.ts', formats: ['es'], fileName: () => 'pbr-lab.js' },
     chunkSizeWarningLimit: 1200,
   },
+  // As the site's (vite.config.ts): the worker an ES module, each EXR its own chunk.
+  worker: { format: 'es' },
 });

@@ -43,9 +43,15 @@ vec3 ramp(float x) {
 }
 
 void main() {
+#ifdef DISPLAY_ONLY
+  // One program per mode (displayProgram, src/gl/ibl/programs.ts): the other modes compile out.
+  const int mode = DISPLAY_ONLY;
+#else
+  int mode = uMode;
+#endif
   vec2 uv = gl_FragCoord.xy / uViewSize;
   vec3 color = uBackground;
-  if (uMode == DISPLAY_COMPARE || uMode == DISPLAY_HEAT) {
+  if (mode == DISPLAY_COMPARE || mode == DISPLAY_HEAT) {
     // Where the surface is: traced here, at the display's resolution, with 2 x 2 rays per pixel
     // (the same analytic scene the images were rendered from), so the silhouette stays sharp and
     // smooth however much the images are enlarged. The images themselves are zero off the
@@ -62,7 +68,7 @@ void main() {
       vec3 a = texture(uImageA, uv).rgb * uScaleA / known;
       vec3 b = texture(uImageB, uv).rgb * uScaleB / known;
       vec3 shown;
-      if (uMode == DISPLAY_HEAT) {
+      if (mode == DISPLAY_HEAT) {
         vec3 d = abs(a - b);
         shown = ramp(max(d.r, max(d.g, d.b)) / uHeatMax);
       } else {
@@ -71,25 +77,25 @@ void main() {
       color = mix(uBackground, shown, coverage);
     }
     // The split line: two device pixels wide, white over a dark edge so it reads on any image.
-    if (uMode == DISPLAY_COMPARE && uSplit > 0.0 && uSplit < 1.0) {
+    if (mode == DISPLAY_COMPARE && uSplit > 0.0 && uSplit < 1.0) {
       float dx = abs(gl_FragCoord.x - uSplit * uViewSize.x);
       if (dx < 1.0) color = vec3(1.0);
       else if (dx < 2.0) color = vec3(0.0);
     }
-  } else if (uMode == DISPLAY_CUBE) {
+  } else if (mode == DISPLAY_CUBE) {
     color = display(textureLod(uCube, equirectDirection(uv), uLod).rgb);
-  } else if (uMode == DISPLAY_CUBE_IRRADIANCE) {
+  } else if (mode == DISPLAY_CUBE_IRRADIANCE) {
     color = display(texture(uCube, equirectDirection(uv)).rgb * INV_PI);
-  } else if (uMode == DISPLAY_SH) {
+  } else if (mode == DISPLAY_SH) {
     color = display(max(shIrradiance(uSH, equirectDirection(uv)), 0.0) * INV_PI);
-  } else if (uMode == DISPLAY_IRRADIANCE_DIFFERENCE) {
+  } else if (mode == DISPLAY_IRRADIANCE_DIFFERENCE) {
     vec3 d = equirectDirection(uv);
     vec3 e = abs(max(shIrradiance(uSH, d), 0.0) - texture(uCube, d).rgb) * INV_PI;
     color = ramp(max(e.r, max(e.g, e.b)) / uHeatMax);
-  } else if (uMode == DISPLAY_EQUIRECT) {
+  } else if (mode == DISPLAY_EQUIRECT) {
     ivec2 size = textureSize(uEquirect, 0);
     color = display(texelFetch(uEquirect, clamp(ivec2(floor(uv * vec2(size))), ivec2(0), size - 1), 0).rgb);
-  } else if (uMode == DISPLAY_LUT) {
+  } else if (mode == DISPLAY_LUT) {
     vec2 ab = dfgLookup(uLut, uLutSize, uv.x, uv.y).rg;
     color = encodeSRGB(vec3(ab, 0.0));
   }

@@ -20,7 +20,7 @@ import { PREFILTER_LEVELS, levelRoughness } from '../../src/gl/ibl/constants';
 import { iblProgram } from '../../src/gl/ibl/programs';
 import { drawFullscreen } from '../../src/gl/core/fullscreenPass';
 import { floatDataTexture, floatTarget } from '../../src/gl/core/targets';
-import { syncRead } from '../../src/gl/ibl/timing';
+import { syncRead } from '../../src/gl/core/gpuSteps';
 import { IblComparison, type IblSettings } from '../../src/gl/ibl/comparison';
 import { hexToLinear } from '../../src/color/srgb';
 

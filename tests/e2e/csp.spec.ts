@@ -51,8 +51,9 @@ async function serveHost(page: Page, policy: string): Promise<void> {
   await page.route(`**${HOST}**`, (route) => {
     const name = new URL(route.request().url()).pathname.slice(HOST.length);
     if (name === 'page.html') return route.fulfill({ body: PAGE, contentType: 'text/html', headers: { 'Content-Security-Policy': policy } });
-    const file = path.join(BUNDLE, path.basename(name));
-    if (!name.endsWith('.js') || !existsSync(file)) return route.fulfill({ status: 404, body: '' });
+    // The bundle's files, its assets/ folder (the environments' worker, the EXR chunks) included.
+    const file = path.join(BUNDLE, path.normalize(name));
+    if (!file.startsWith(BUNDLE + path.sep) || !name.endsWith('.js') || !existsSync(file)) return route.fulfill({ status: 404, body: '' });
     return route.fulfill({ body: readFileSync(file), contentType: 'text/javascript' });
   });
   await page.addInitScript(() => {
@@ -84,6 +85,8 @@ for (const [name, policy] of [
     }
     await page.evaluate(() => (document.querySelector('#ibl') as unknown as { whenConverged(): Promise<void> }).whenConverged());
     expect(await violations(page)).toEqual([]);
+    // The environment was decoded in the worker the policy allows (src/gl/ibl/prepared.ts), not on the page's thread.
+    expect(await page.evaluate(() => performance.getEntriesByType('measure').filter((m) => m.name.includes('EXR decode')).length)).toBe(0);
     await page.locator('#material').scrollIntoViewIfNeeded();
     await waitIdle(page);
     await expectRendered(page, '#material');

@@ -6,7 +6,8 @@
  */
 import { describe, expect, it } from 'vitest';
 import { GEOMETRY_MODELS } from '../../src/brdf/index';
-import { buildIblShaders, IBL_ENTRIES, type IblProgram } from '../../src/gl/ibl/programs';
+import { DISPLAY_MODES } from '../../src/gl/ibl/constants';
+import { buildIblShaders, displayDefines, IBL_ENTRIES, type IblProgram } from '../../src/gl/ibl/programs';
 import { compileAll, report } from './glslang';
 
 describe('IBL shaders compile (glslangValidator, GLSL ES 3.00)', () => {
@@ -20,4 +21,11 @@ describe('IBL shaders compile (glslangValidator, GLSL ES 3.00)', () => {
         ]);
         expect(failures.size, report(failures)).toBe(0);
       });
+  // The display pass as the widgets build it: one program per mode.
+  for (const mode of DISPLAY_MODES)
+    it(`display / ${mode} alone (DISPLAY_ONLY)`, () => {
+      const { fragment } = buildIblShaders('display', 'schlick-ggx', displayDefines(mode));
+      const failures = compileAll([{ label: `display / ${mode} fragment`, built: fragment }]);
+      expect(failures.size, report(failures)).toBe(0);
+    });
 });

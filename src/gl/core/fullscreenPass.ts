@@ -5,6 +5,7 @@
  * the canvas. Every pass of the IBL pipeline, the furnace and the DFG LUT draws through it.
  */
 import * as THREE from 'three';
+import type { Rect } from './gpuSteps';
 import { checkUniformsAfterRender } from './uniforms';
 
 let passScene: THREE.Scene | null = null;
@@ -33,6 +34,8 @@ export interface PassTarget {
   level?: number;
   /** Viewport size in pixels of the level written (default: the target's size >> level). */
   size?: [number, number];
+  /** Draw only these pixels of the level (a band of a pass split across frames, src/gl/core/gpuSteps.ts). */
+  scissor?: Rect;
 }
 
 /**
@@ -53,10 +56,36 @@ export function drawFullscreen(renderer: THREE.WebGLRenderer, material: THREE.Ma
     const level = where.level ?? 0;
     const [w, h] = where.size ?? [Math.max(1, t.width >> level), Math.max(1, t.height >> level)];
     t.viewport.set(0, 0, w, h);
-    t.scissorTest = false;
+    const r = where.scissor;
+    if (r) t.scissor.set(r.x, r.y, r.width, r.height);
+    t.scissorTest = r !== undefined;
     renderer.setRenderTarget(t, where.face ?? 0, level);
   }
   renderer.render(scene, passCamera);
-  if (t) renderer.setRenderTarget(previous, previousFace, previousLevel);
+  if (t) {
+    t.scissorTest = false;
+    renderer.setRenderTarget(previous, previousFace, previousLevel);
+  }
   renderer.autoClear = autoClear;
+}
+
+/**
+ * Have three.js create (compile and link) `material`'s program for the fullscreen pass into
+ * `where`, without drawing: the driver links while the page goes on (src/gl/core/gpuSteps.ts
+ * waits on a fence). Bound to the same target as the draws, so the draw finds the same program.
+ */
+export function compileFullscreen(renderer: THREE.WebGLRenderer, material: THREE.Material, where: PassTarget): void {
+  const { scene, mesh } = pass();
+  mesh.material = material;
+  withTarget(renderer, where, () => renderer.compile(scene, passCamera));
+}
+
+/** Run `f` with `where.target` (face, level) bound, then the previous target again. */
+function withTarget(renderer: THREE.WebGLRenderer, where: PassTarget, f: () => void): void {
+  const previous = renderer.getRenderTarget();
+  const previousFace = renderer.getActiveCubeFace();
+  const previousLevel = renderer.getActiveMipmapLevel();
+  if (where.target) renderer.setRenderTarget(where.target, where.face ?? 0, where.level ?? 0);
+  f();
+  if (where.target) renderer.setRenderTarget(previous, previousFace, previousLevel);
 }

@@ -154,6 +154,8 @@ export class PageRenderer {
   private readonly byCanvas = new Map<Element, ClientState>();
   private frameRequest = 0;
   private hiddenRecheck: ReturnType<typeof setTimeout> | 0 = 0;
+  /** Where the next frame starts, after one the budget cut short. */
+  private resumeFrom: ClientState | null = null;
   private idleWaiters: (() => void)[] = [];
   private readonly restoreListeners = new Set<(renderer: THREE.WebGLRenderer) => void>();
   private readonly contextListeners = new Set<(state: ContextState) => void>();
@@ -293,9 +295,17 @@ export class PageRenderer {
     if (this.contextLost) return;
     const start = performance.now();
     let drew = false;
-    for (const state of this.states.values()) {
+    // Take turns: a frame cut short by the budget goes on, next frame, from the widget it reached.
+    const states = [...this.states.values()];
+    const first = Math.max(0, states.indexOf(this.resumeFrom!));
+    this.resumeFrom = null;
+    for (let i = 0; i < states.length; i++) {
+      const state = states[(first + i) % states.length]!;
       if (!isDrawable(state)) continue;
-      if (drew && performance.now() - start > FRAME_BUDGET_MS) break;
+      if (drew && performance.now() - start > FRAME_BUDGET_MS) {
+        this.resumeFrom = state;
+        break;
+      }
       this.drawClient(state);
       drew = true;
     }

@@ -17,6 +17,8 @@ import type { Vec3 } from '../../brdf/index';
 import { hexToLinear } from '../../color/srgb';
 import type { FurnaceScalars } from '../../state/furnace';
 import { BACKGROUND } from '../material/view';
+import { compileWait, PRESENT_INTERVAL_MS, runSteps, type Steps } from '../core/gpuSteps';
+import { dfgLutSteps } from '../lut/dfgLut';
 import { FurnaceView, type FurnaceScene, type FurnaceViewMode } from './view';
 import { cellSize, luminanceAt, sphereStats, sphereValues, texelOffset, type CanvasLayout, type EnergyStats, type TargetSize } from './layout';
 
@@ -25,8 +27,7 @@ export const BATCH_TARGET_MS = 30;
 /** First batch (it also pays for the shader compile, so it is small), and the largest. */
 export const FIRST_BATCH = 4;
 export const MAX_BATCH = 1024;
-/** Between two pictures while the ground truth integrates: four a second still reads as progress. */
-export const PRESENT_INTERVAL_MS = 250;
+export { PRESENT_INTERVAL_MS } from '../core/gpuSteps';
 
 /** What one frame of the schedule did. */
 export interface ProgressFrame {
@@ -99,6 +100,9 @@ export class FurnaceProgress {
     this.samplesRead = 0;
   }
 
+  /** The LUT being drawn for the fast path's geometry model. */
+  private lut: { geometry: FurnaceScalars['geometry']; steps: Steps } | null = null;
+
   /** The next frame draws the picture (the view mode changed). */
   requestPicture(): void {
     this.pictureWanted = true;
@@ -121,6 +125,7 @@ export class FurnaceProgress {
     this.fastDone = false;
     this.samplesRead = 0;
     this.batch = FIRST_BATCH;
+    this.lut = null;
   }
 
   /**
@@ -130,11 +135,22 @@ export class FurnaceProgress {
   draw(renderer: THREE.WebGLRenderer, width: number, height: number, layout: CanvasLayout, mode: FurnaceViewMode): ProgressFrame {
     const p = this.params();
     if (this.configDirty) this.configure(p);
+    const waiting = { more: true, shown: false };
+    // A program compiling on the GPU would make anything drawn now wait for it.
+    if (compileWait(renderer).pending) return waiting;
+    if (!this.fastDone) {
+      // The fast path reads the DFG LUT: have it drawn a band at a time first (src/gl/lut/dfgLut.ts).
+      if (this.lut?.geometry !== p.geometry) this.lut = { geometry: p.geometry, steps: dfgLutSteps(renderer, p.geometry) };
+      if (!runSteps(renderer, this.lut.steps, BATCH_TARGET_MS)) return waiting;
+    }
+    if (this.view.warmUp(renderer)) return waiting;
     if (!this.fastDone) this.drawFast(renderer);
     const remaining = p.samples - this.view.samples;
-    if (remaining > 0) this.accumulate(renderer, Math.min(this.batch, remaining));
+    // A frame that shows the picture adds no batch (the two together would make one long task).
+    const due = this.pictureDue(width, height);
+    if (remaining > 0 && !(due && this.samplesRead > 0)) this.accumulate(renderer, Math.min(this.batch, remaining));
     const converged = this.converged;
-    const shown = converged || this.pictureDue(width, height);
+    const shown = converged || due;
     if (shown) this.composite(renderer, width, height, layout, mode);
     if (!converged) return { more: true, shown };
     if (remaining > 0) this.onComplete();

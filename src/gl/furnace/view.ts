@@ -14,9 +14,11 @@
  * model, multi-scatter) in the page's program cache and shared by every furnace on a page.
  */
 import type * as THREE from 'three';
+import { Vector4 } from 'three';
 import type { GeometryModel, Vec3 } from '../../brdf/index';
 import { REC709_LUMINANCE } from '../../color/luminance';
-import { drawFullscreen } from '../core/fullscreenPass';
+import { compileFullscreen, drawFullscreen } from '../core/fullscreenPass';
+import { startWarmUp, type Rect } from '../core/gpuSteps';
 import { createProgram, programCache, type Program } from '../core/programs';
 import { buildShader } from '../core/shaderLoader';
 import { floatTarget } from '../core/targets';
@@ -138,6 +140,8 @@ function setSpheres(u: SphereUniforms, s: FurnaceScene): void {
   for (let j = 0; j < FURNACE_MAX_ROWS; j++) m[j] = s.metallic[j] ?? 0;
 }
 
+const scratchScissor = new Vector4();
+
 export class FurnaceView {
   private sums: [THREE.WebGLRenderTarget, THREE.WebGLRenderTarget] | null = null;
   private fast: THREE.WebGLRenderTarget | null = null;
@@ -168,32 +172,77 @@ export class FurnaceView {
 
   /** Add `count` sample pairs per pixel to the ground truth. */
   accumulate(renderer: THREE.WebGLRenderer, count: number): void {
-    const s = this.state;
-    if (!s || !this.sums || count <= 0) return;
+    if (!this.state || !this.sums || count <= 0) return;
+    this.drawTruth(renderer, count);
+    this.current = 1 - this.current;
+    this.samples += count;
+  }
+
+  /** The ground truth's pass of `count` sample pairs into the other sum (or its `scissor` pixels, for a warm-up). */
+  private drawTruth(renderer: THREE.WebGLRenderer, count: number, scissor?: Rect): void {
+    const s = this.state!;
     const { material, uniforms: u } = truthProgram(s);
     setSpheres(u, s);
     u.uColumns.value = s.roughness.length;
-    const from = this.sums[this.current]!;
-    const to = this.sums[1 - this.current]!;
+    const from = this.sums![this.current]!;
+    const to = this.sums![1 - this.current]!;
     u.uPrevious.value = from.texture;
     u.uKeepPrevious.value = this.samples > 0;
     u.uFirstSample.value = this.samples;
     u.uSampleCount.value = count;
     material.uniformsNeedUpdate = true;
-    drawFullscreen(renderer, material, { target: to });
-    this.current = 1 - this.current;
-    this.samples += count;
+    drawFullscreen(renderer, material, { target: to, scissor });
+  }
+
+  /**
+   * Before the first draws of this scene's programs: warm the next one up (src/gl/core/gpuSteps.ts)
+   * and return true (draw nothing else until its fence has passed); false once all three are warm.
+   */
+  warmUp(renderer: THREE.WebGLRenderer): boolean {
+    const s = this.state;
+    if (!s || !this.sums || !this.fast) return false;
+    const fast = fastProgram(s).material;
+    const truth = truthProgram(s).material;
+    const display = displayProgram().material;
+    return (
+      startWarmUp(
+        renderer,
+        fast,
+        (r) => this.renderFast(renderer, r),
+        () => compileFullscreen(renderer, fast, { target: this.fast }),
+      ) ||
+      startWarmUp(
+        renderer,
+        truth,
+        (r) => this.drawTruth(renderer, 1, r),
+        () => compileFullscreen(renderer, truth, { target: this.sums![0] }),
+      ) ||
+      startWarmUp(
+        renderer,
+        display,
+        () => this.drawDisplayPixel(renderer),
+        () => compileFullscreen(renderer, display, { target: null }),
+      )
+    );
+  }
+
+  /** The display program on one pixel of the canvas rectangle (its warm-up). */
+  private drawDisplayPixel(renderer: THREE.WebGLRenderer): void {
+    const saved = renderer.getScissor(scratchScissor);
+    renderer.setScissor(0, 0, 1, 1);
+    drawFullscreen(renderer, displayProgram().material, { target: null });
+    renderer.setScissor(saved);
   }
 
   /** Render the fast path (once per configuration). */
-  renderFast(renderer: THREE.WebGLRenderer): void {
+  renderFast(renderer: THREE.WebGLRenderer, scissor?: Rect): void {
     const s = this.state;
     if (!s || !this.fast) return;
     const { material, uniforms: u } = fastProgram(s);
     setSpheres(u, s);
     u.uDfgLut.value = getDfgLut(renderer, s.geometry);
     material.uniformsNeedUpdate = true;
-    drawFullscreen(renderer, material, { target: this.fast });
+    drawFullscreen(renderer, material, { target: this.fast, scissor });
   }
 
   /** The running sum (divide by `samples`) as read back: RGBA floats, bottom row first. */

@@ -11,7 +11,8 @@
 import * as THREE from 'three';
 import type { GeometryModel, Vec3 } from '../../brdf/index';
 import { energyTable, lookupEnergyLost } from '../../brdf/index';
-import { drawFullscreen } from '../core/fullscreenPass';
+import { compileFullscreen, drawFullscreen } from '../core/fullscreenPass';
+import { compileWait, drawInBands, runSteps, startWarmUp, syncRead, warmUp, type Rect, type Steps } from '../core/gpuSteps';
 import { floatTarget } from '../core/targets';
 import type { Uniforms } from '../core/uniforms';
 import { getEnergyTexture } from '../material/energyTexture';
@@ -75,8 +76,6 @@ export interface ComparisonState {
   timings: { environment: number; prefilter: number; irradiance: number; sh: number; pmrem: number };
 }
 
-/** Time the ground truth may take per frame (SwiftShader: a pass of a few samples per pixel). */
-const GROUND_TRUTH_FRAME_MS = 80;
 const MAX_SAMPLES_PER_PASS = 256;
 /** Fixed seed of the ground truth's per-pixel rotations: the same picture every run. */
 export const GROUND_TRUTH_SEED = 0x2545f491;
@@ -105,7 +104,12 @@ export class IblComparison {
   private readonly gtTargets = [compareTarget('ground-truth-a'), compareTarget('ground-truth-b')];
   private gtIndex = 0;
   private gtCount = 0;
-  private gtPerPass = 4;
+  /** Time of a ground-truth sample per pixel (ms), from the last pass: sizes the next one. */
+  private gtMsPerSample = 0;
+  /** Time of the last error measure (ms): a frame keeps it free. */
+  private measureMs = 0;
+  /** three.js's image being drawn, for the material `key`. */
+  private threeJob: { key: string; steps: Steps } | null = null;
   private keys = { splitSum: '', three: '', gt: '' };
   readonly images = {
     splitSum: new Float32Array(COMPARE_SIZE * COMPARE_SIZE * 4),
@@ -120,6 +124,8 @@ export class IblComparison {
     sceneName: IblScene;
   } | null = null;
   state: ComparisonState = emptyState();
+  /** Per-pixel max-channel errors of the last measure, reused (a frame's garbage is a later frame's pause). */
+  private readonly pixelErrors = { ss: new Float32Array(COMPARE_SIZE * COMPARE_SIZE), three: new Float32Array(COMPARE_SIZE * COMPARE_SIZE) };
 
   /** The accumulation target holding the current ground-truth sums (divide by groundTruthSamples). */
   get groundTruthTarget(): THREE.WebGLRenderTarget {
@@ -129,43 +135,100 @@ export class IblComparison {
   /**
    * Bring the images up to date with `s`, doing roughly `budgetMs` of work: the shared
    * precomputation first, then the split-sum image, three.js's PMREM and image, and ground-truth
-   * passes. Returns true while more work remains: the caller asks for another frame.
+   * passes, one of these at a time. Returns true while more work remains: the caller asks for
+   * another frame.
    */
   update(renderer: THREE.WebGLRenderer, env: EnvironmentGpu, lut: DfgLut, s: IblSettings, budgetMs: number): boolean {
     const start = performance.now();
+    const left = () => budgetMs - (performance.now() - start);
+    // A program's first draw is compiling on the GPU: wait for it rather than block the page.
+    if (compileWait(renderer).pending) return true;
     const need = needFor(s);
     if (!env.advance(renderer, { ...need, pmrem: false }, budgetMs)) {
       this.state = { ...this.state, phase: 'precomputing' };
       return true;
     }
-    let changed = false;
+    if (this.step(renderer, env, lut, s, left)) {
+      const t0 = performance.now();
+      this.measure(env, s);
+      this.measureMs = performance.now() - t0;
+    }
+    return this.gtCount < s.groundTruthSamples || this.keys.three !== materialKey(s);
+  }
+
+  /** This frame's work on the images, the most needed first. Returns whether an image changed. */
+  private step(renderer: THREE.WebGLRenderer, env: EnvironmentGpu, lut: DfgLut, s: IblSettings, left: () => number): boolean {
     const ssKey = JSON.stringify([materialKey(s), s.irradiance, s.dominantDirection, s.prefilter, s.irradianceSamples]);
     if (ssKey !== this.keys.splitSum) {
-      this.renderSplitSum(renderer, env, lut, s);
+      const draw = (r?: Rect) => this.drawSplitSum(renderer, env, lut, s, r);
+      const { material } = iblProgram('iblShade', s.geometry);
+      if (startWarmUp(renderer, material, draw, () => compileFullscreen(renderer, material, { target: this.splitSumTarget }))) return false;
+      draw();
+      renderer.readRenderTargetPixels(this.splitSumTarget, 0, 0, COMPARE_SIZE, COMPARE_SIZE, this.images.splitSum);
       this.keys.splitSum = ssKey;
-      changed = true;
+      if (materialKey(s) !== this.keys.gt || this.gtCount > s.groundTruthSamples) {
+        this.resetGroundTruth(renderer);
+        this.keys.gt = materialKey(s);
+      }
+      return true;
     }
-    const gtKey = materialKey(s);
-    if (gtKey !== this.keys.gt || this.gtCount > s.groundTruthSamples) {
+    if (this.gtCount > s.groundTruthSamples) {
+      // Fewer samples asked for than the sums hold: start again.
       this.resetGroundTruth(renderer);
-      this.keys.gt = gtKey;
-      changed = true;
+      return true;
+    }
+    if (!env.pmremTexture()) {
+      // three.js's PMREM, step by step (./pmremSteps.ts), before its image and the ground truth.
+      env.advance(renderer, needFor(s), Math.max(0, left()));
+      return false;
     }
     const threeKey = materialKey(s);
-    if (!env.pmremTexture()) {
-      // One frame for the split sum first, then three.js's PMREM (a single blocking call).
-      if (!changed) env.advance(renderer, need, 0);
-    } else if (threeKey !== this.keys.three) {
-      this.renderThree(renderer, env, s);
-      this.keys.three = threeKey;
-      changed = true;
+    if (threeKey !== this.keys.three) {
+      if (this.threeJob?.key !== threeKey) this.threeJob = { key: threeKey, steps: this.threeImage(renderer, env, s, threeKey) };
+      if (!runSteps(renderer, this.threeJob.steps, left())) return false;
+      this.threeJob = null;
+      return true;
     }
-    if (this.gtCount < s.groundTruthSamples && (performance.now() - start < budgetMs || !changed)) {
-      this.groundTruthPass(renderer, env, s, Math.min(this.gtPerPass, s.groundTruthSamples - this.gtCount));
-      changed = true;
-    }
-    if (changed) this.measure(env, s);
-    return this.gtCount < s.groundTruthSamples || this.keys.three !== threeKey;
+    if (this.gtCount >= s.groundTruthSamples || left() <= 0) return false;
+    // What is left of the frame, less the error measure that follows a pass (a pass has at least one sample).
+    const budget = left() - this.measureMs;
+    const { material } = iblProgram('groundTruth', s.geometry);
+    const to = { target: this.gtTargets[1 - this.gtIndex]! };
+    if (
+      startWarmUp(
+        renderer,
+        material,
+        (r) => this.drawGroundTruth(renderer, env, s, 1, r),
+        () => compileFullscreen(renderer, material, to),
+      )
+    )
+      return false;
+    this.groundTruthPass(renderer, env, s, budget);
+    return true;
+  }
+
+  /** three.js's image of `s`, a band of rows per step, then read back: its key is `key` once done. */
+  private *threeImage(renderer: THREE.WebGLRenderer, env: EnvironmentGpu, s: IblSettings, key: string): Steps {
+    this.prepareThree(env, s);
+    const draw = (r?: Rect) => this.drawThree(renderer, r);
+    // The warm-up pixel must be on the mesh (a pixel it does not cover runs no fragment shader): the centre.
+    const centre = { x: COMPARE_SIZE / 2, y: COMPARE_SIZE / 2, width: 1, height: 1 };
+    yield* warmUp(
+      renderer,
+      this.threeScene!.material,
+      () => draw(centre),
+      () => this.compileThree(renderer),
+      false,
+    );
+    const band = (r: Rect): number => {
+      const t0 = performance.now();
+      draw(r);
+      syncRead(renderer, this.threeTarget);
+      return performance.now() - t0;
+    };
+    yield* drawInBands('three-image', COMPARE_SIZE, COMPARE_SIZE, 1, band, false);
+    renderer.readRenderTargetPixels(this.threeTarget, 0, 0, COMPARE_SIZE, COMPARE_SIZE, this.images.three);
+    this.keys.three = key;
   }
 
   /** Whether three.js's image is current (its PMREM is built last). */
@@ -173,7 +236,8 @@ export class IblComparison {
     return this.keys.three !== '';
   }
 
-  private renderSplitSum(renderer: THREE.WebGLRenderer, env: EnvironmentGpu, lut: DfgLut, s: IblSettings): void {
+  /** The split-sum image (or the pixels of `scissor`, for a warm-up). */
+  private drawSplitSum(renderer: THREE.WebGLRenderer, env: EnvironmentGpu, lut: DfgLut, s: IblSettings, scissor?: Rect): void {
     const { material, uniforms: u } = iblProgram('iblShade', s.geometry);
     setSceneUniforms(u, s.scene, COMPARE_SIZE, COMPARE_SIZE);
     setMaterialUniforms(u, s);
@@ -187,11 +251,11 @@ export class IblComparison {
     u.uDfgLut.value = lut.texture;
     u.uDfgLutSize.value = lut.size;
     u.uDiffuseFresnel.value = diffuseFresnelTexture();
-    drawFullscreen(renderer, material, { target: this.splitSumTarget });
-    renderer.readRenderTargetPixels(this.splitSumTarget, 0, 0, COMPARE_SIZE, COMPARE_SIZE, this.images.splitSum);
+    drawFullscreen(renderer, material, { target: this.splitSumTarget, scissor });
   }
 
-  private renderThree(renderer: THREE.WebGLRenderer, env: EnvironmentGpu, s: IblSettings): void {
+  /** The three.js scene of `s`: its mesh, material (with the PMREM) and camera. */
+  private prepareThree(env: EnvironmentGpu, s: IblSettings): void {
     if (!this.threeScene || this.threeScene.sceneName !== s.scene) {
       this.threeScene?.material.dispose();
       const material = new THREE.MeshStandardMaterial();
@@ -201,7 +265,7 @@ export class IblComparison {
       scene.add(mesh);
       this.threeScene = { scene, mesh, material, camera: threeCamera(s.scene), sceneName: s.scene };
     }
-    const { scene, material, camera } = this.threeScene;
+    const { material } = this.threeScene;
     material.color.setRGB(s.albedo[0], s.albedo[1], s.albedo[2], THREE.LinearSRGBColorSpace);
     material.metalness = s.metallic;
     material.roughness = s.roughness;
@@ -210,16 +274,32 @@ export class IblComparison {
       material.envMap = envMap;
       material.needsUpdate = true;
     }
+  }
+
+  /** Have three.js compile and link the scene's program for its target, without drawing. */
+  private compileThree(renderer: THREE.WebGLRenderer): void {
+    const previous = renderer.getRenderTarget();
+    renderer.setRenderTarget(this.threeTarget);
+    renderer.compile(this.threeScene!.scene, this.threeScene!.camera);
+    renderer.setRenderTarget(previous);
+  }
+
+  /** three.js's image, or the pixels of `scissor` (a band, a warm-up); prepareThree first. */
+  private drawThree(renderer: THREE.WebGLRenderer, scissor?: Rect): void {
+    const { scene, camera } = this.threeScene!;
+    const t = this.threeTarget;
     const clear = renderer.getClearColor(new THREE.Color());
     const clearAlpha = renderer.getClearAlpha();
     const previous = renderer.getRenderTarget();
     renderer.setClearColor(0x000000, 0);
-    renderer.setRenderTarget(this.threeTarget);
+    if (scissor) t.scissor.set(scissor.x, scissor.y, scissor.width, scissor.height);
+    t.scissorTest = scissor !== undefined;
+    renderer.setRenderTarget(t);
     renderer.clear();
     renderer.render(scene, camera);
+    t.scissorTest = false;
     renderer.setRenderTarget(previous);
     renderer.setClearColor(clear, clearAlpha);
-    renderer.readRenderTargetPixels(this.threeTarget, 0, 0, COMPARE_SIZE, COMPARE_SIZE, this.images.three);
   }
 
   private resetGroundTruth(renderer: THREE.WebGLRenderer): void {
@@ -237,7 +317,8 @@ export class IblComparison {
     this.images.groundTruth.fill(0);
   }
 
-  private groundTruthPass(renderer: THREE.WebGLRenderer, env: EnvironmentGpu, s: IblSettings, count: number): void {
+  /** `count` ground-truth samples per pixel added to the current sums, into the other target (or its `scissor` pixels). */
+  private drawGroundTruth(renderer: THREE.WebGLRenderer, env: EnvironmentGpu, s: IblSettings, count: number, scissor?: Rect): THREE.WebGLRenderTarget {
     const { material, uniforms: u } = iblProgram('groundTruth', s.geometry);
     setSceneUniforms(u, s.scene, COMPARE_SIZE, COMPARE_SIZE);
     setMaterialUniforms(u, s);
@@ -246,20 +327,24 @@ export class IblComparison {
     u.uConditionalCdf.value = env.conditional;
     u.uEnvNorm.value = env.tables.norm;
     u.uSeed.value = GROUND_TRUTH_SEED;
-    const from = this.gtTargets[this.gtIndex]!;
-    const to = this.gtTargets[1 - this.gtIndex]!;
-    u.uPrevious.value = from.texture;
+    u.uPrevious.value = this.gtTargets[this.gtIndex]!.texture;
     u.uSampleStart.value = this.gtCount;
     u.uSampleCount.value = count;
+    const to = this.gtTargets[1 - this.gtIndex]!;
+    drawFullscreen(renderer, material, { target: to, scissor });
+    return to;
+  }
+
+  /** A pass of as many samples per pixel as fit in `budgetMs` (at least one), read back. */
+  private groundTruthPass(renderer: THREE.WebGLRenderer, env: EnvironmentGpu, s: IblSettings, budgetMs: number): void {
+    const fit = this.gtMsPerSample > 0 ? Math.floor(budgetMs / this.gtMsPerSample) : 1;
+    const count = Math.max(1, Math.min(MAX_SAMPLES_PER_PASS, fit, s.groundTruthSamples - this.gtCount));
     const t0 = performance.now();
-    drawFullscreen(renderer, material, { target: to });
+    const to = this.drawGroundTruth(renderer, env, s, count);
     renderer.readRenderTargetPixels(to, 0, 0, COMPARE_SIZE, COMPARE_SIZE, this.images.groundTruth);
-    const ms = performance.now() - t0;
+    this.gtMsPerSample = (performance.now() - t0) / count;
     this.gtIndex = 1 - this.gtIndex;
     this.gtCount += count;
-    // Aim the next pass at the frame budget (the first pass also pays SwiftShader's compile).
-    const perSample = ms / count;
-    this.gtPerPass = Math.max(1, Math.min(MAX_SAMPLES_PER_PASS, Math.floor(GROUND_TRUTH_FRAME_MS / Math.max(perSample, 1e-3))));
   }
 
   /**
@@ -284,7 +369,7 @@ export class IblComparison {
     let meanSum = 0;
     let noiseSq = 0;
     const acc = { ss: { sq: 0, max: 0 }, three: { sq: 0, max: 0 } };
-    const perPixel = { ss: [] as number[], three: [] as number[] };
+    const perPixel = this.pixelErrors;
     for (let k = 0; k < COMPARE_SIZE * COMPARE_SIZE; k++) {
       if (!this.mask(k) || n === 0) continue;
       pixels++;
@@ -307,8 +392,8 @@ export class IblComparison {
       }
       acc.ss.max = Math.max(acc.ss.max, pixelS);
       acc.three.max = Math.max(acc.three.max, pixelT);
-      perPixel.ss.push(pixelS);
-      perPixel.three.push(pixelT);
+      perPixel.ss[pixels - 1] = pixelS;
+      perPixel.three[pixels - 1] = pixelT;
     }
     const rmse = (sq: number) => (pixels ? Math.sqrt(sq / (3 * pixels)) : Number.NaN);
     const threeOk = this.threeReady;
@@ -322,7 +407,7 @@ export class IblComparison {
       groundTruthNoise: pixels ? Math.sqrt(noiseSq / pixels) : Number.NaN,
       groundTruthMean: pixels ? meanSum / pixels : Number.NaN,
       pixels,
-      heatMax: Math.max(percentile(perPixel.ss, 0.995), threeOk ? percentile(perPixel.three, 0.995) : 0),
+      heatMax: Math.max(percentile(perPixel.ss.subarray(0, pixels), 0.995), threeOk ? percentile(perPixel.three.subarray(0, pixels), 0.995) : 0),
       modes: [
         {
           name: 'split-sum',
@@ -355,9 +440,10 @@ export class IblComparison {
   }
 }
 
-function percentile(values: number[], q: number): number {
+/** The q-quantile of `values` (sorted in place). */
+function percentile(values: Float32Array, q: number): number {
   if (!values.length) return 0;
-  const sorted = Float64Array.from(values).sort();
+  const sorted = values.sort();
   return sorted[Math.min(sorted.length - 1, Math.floor(q * sorted.length))]!;
 }
 

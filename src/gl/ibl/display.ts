@@ -5,11 +5,12 @@
  */
 import * as THREE from 'three';
 import type { Vec3 } from '../../brdf/index';
-import { drawFullscreen } from '../core/fullscreenPass';
+import { compileFullscreen, drawFullscreen } from '../core/fullscreenPass';
+import { startWarmUp } from '../core/gpuSteps';
 import { toneMappingId, type ToneMapping } from '../core/toneMapping';
 import { BACKGROUND } from '../material/view';
 import type { DisplayMode, IblScene } from './constants';
-import { displayModeId, iblProgram, type IblProgramOf } from './programs';
+import { displayModeId, displayProgram, type IblProgramOf } from './programs';
 import { setSceneUniforms } from './scene';
 
 export interface DisplayOptions {
@@ -29,7 +30,7 @@ const backgroundSrgb = background.getRGB({ r: 0, g: 0, b: 0 }, THREE.SRGBColorSp
 type Display = IblProgramOf<'display'>;
 
 function setup(mode: DisplayMode, o: DisplayOptions): Display {
-  const p = iblProgram('display', 'schlick-ggx');
+  const p = displayProgram(mode);
   const u = p.uniforms;
   u.uMode.value = displayModeId(mode);
   setSceneUniforms(u, o.scene, o.width, o.height);
@@ -39,8 +40,33 @@ function setup(mode: DisplayMode, o: DisplayOptions): Display {
   return p;
 }
 
+let warming = false;
+const savedScissor = new THREE.Vector4();
+
+/**
+ * Draw a mode's program over the view, or, the first times a program is used, warm it up
+ * instead (src/gl/core/gpuSteps.ts: compiled, then drawn on one pixel, each waited for on a
+ * fence): the picture is then not drawn, and takeWarming() says so.
+ */
 function draw(renderer: THREE.WebGLRenderer, p: Display): void {
+  const onePixel = () => {
+    renderer.getScissor(savedScissor);
+    renderer.setScissor(0, 0, 1, 1);
+    drawFullscreen(renderer, p.material, { target: null });
+    renderer.setScissor(savedScissor);
+  };
+  if (startWarmUp(renderer, p.material, onePixel, () => compileFullscreen(renderer, p.material, { target: null }))) {
+    warming = true;
+    return;
+  }
   drawFullscreen(renderer, p.material, { target: null });
+}
+
+/** Whether a draw since the last call warmed a program up instead of drawing: draw the view again later. */
+export function takeWarming(): boolean {
+  const w = warming;
+  warming = false;
+  return w;
 }
 
 export interface ImagePair {

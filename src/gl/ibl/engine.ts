@@ -9,16 +9,22 @@ import type * as THREE from 'three';
 import type { Vec3 } from '../../brdf/index';
 import { hexToLinear } from '../../color/srgb';
 import { IblComparison, type ComparisonState, type IblSettings } from './comparison';
-import { environmentInfo, loadEnvironment, type EnvironmentId } from './environments';
+import { environmentInfo, type EnvironmentId } from './environments';
+import { prepareEnvironment, type PreparedEnvironment } from './prepared';
 import type { EquirectImage } from './equirect';
 import { getLut, type DfgLut } from './lut';
 import type { IblParams } from '../../state/ibl';
 import { environmentGpu, resetEnvironments, type EnvironmentGpu } from './pipeline';
 import { resetLuts } from './lut';
-import { readDfgLut } from '../lut/dfgLut';
+import { dfgLutSteps, readDfgLut } from '../lut/dfgLut';
+import { runSteps, type Steps } from '../core/gpuSteps';
 
-/** Work per frame before the page gets control back (precomputation stages, ground-truth passes). */
-export const FRAME_WORK_MS = 60;
+/**
+ * Work per frame before the page gets control back (precomputation steps, ground-truth passes).
+ * A frame that does work presents no picture (src/widgets/ibl/views.ts), so with a step's
+ * overrun (STEP_MS) and the read-backs the frame's task stays well under 100 ms.
+ */
+export const FRAME_WORK_MS = 30;
 
 export type EngineStatus = 'loading' | 'error' | 'precomputing' | 'converging' | 'converged';
 
@@ -46,6 +52,7 @@ export class IblEngine {
   status: EngineStatus = 'loading';
   error: string | null = null;
   image: EquirectImage | null = null;
+  private prepared: PreparedEnvironment | null = null;
   env: EnvironmentGpu | null = null;
   lut: DfgLut | null = null;
   /** The LUT's node values (scale, bias), read back once for the hover read-out. */
@@ -54,6 +61,9 @@ export class IblEngine {
   private settings: IblSettings;
   private loadingId: EnvironmentId | null = null;
   private updatedThisTask = false;
+  private lutSteps: { geometry: IblSettings['geometry']; steps: Steps } | null = null;
+  /** Counts the changes reported to onChange: a view whose last picture has an older version is out of date. */
+  version = 0;
   private lastState = '';
 
   constructor(
@@ -96,28 +106,30 @@ export class IblEngine {
     if (envChanged) {
       this.env = null;
       this.image = null;
+      this.prepared = null;
       this.load(next.environment);
     }
-    this.onChange(envChanged ? 'all' : 'comparison');
+    this.changed(envChanged ? 'all' : 'comparison');
   }
 
   private load(id: EnvironmentId): void {
     this.status = 'loading';
     this.error = null;
     this.loadingId = id;
-    loadEnvironment(id).then(
-      (image) => {
+    prepareEnvironment(id).then(
+      (prepared) => {
         if (this.loadingId !== id) return;
-        this.image = image;
+        this.prepared = prepared;
+        this.image = prepared.image;
         this.status = 'precomputing';
-        this.onChange('all');
+        this.changed('all');
       },
       (e: unknown) => {
         if (this.loadingId !== id) return;
         this.status = 'error';
         this.error = `Could not load ${environmentInfo(id).label}: ${e instanceof Error ? e.message : String(e)}`;
         console.error(`[pbr] ${this.error}`);
-        this.onChange('all');
+        this.changed('all');
       },
     );
   }
@@ -126,13 +138,19 @@ export class IblEngine {
    * Do this frame's work (once per task, whichever view calls first). Asks for another frame
    * through onChange while work remains.
    */
-  update(renderer: THREE.WebGLRenderer): void {
+  update(renderer: THREE.WebGLRenderer, budgetMs = FRAME_WORK_MS): void {
     if (this.updatedThisTask || !this.image || this.status === 'error') return;
     this.updatedThisTask = true;
     queueMicrotask(() => (this.updatedThisTask = false));
     const s = this.settings;
+    // The DFG LUT first, a band at a time (src/gl/lut/dfgLut.ts).
+    if (this.lutSteps?.geometry !== s.geometry) this.lutSteps = { geometry: s.geometry, steps: dfgLutSteps(renderer, s.geometry) };
+    if (!runSteps(renderer, this.lutSteps.steps, budgetMs)) {
+      this.onChange('comparison');
+      return;
+    }
     const firstFrame = this.env === null;
-    this.env ??= environmentGpu(s.environment, this.image);
+    this.env ??= environmentGpu(s.environment, this.prepared!);
     if (!this.lut || this.lut.texture !== getLut(renderer, s.geometry).texture) {
       this.lut = getLut(renderer, s.geometry);
       this.lutNodes = readDfgLut(renderer, s.geometry);
@@ -140,12 +158,12 @@ export class IblEngine {
     const wasReady = this.status === 'converging' || this.status === 'converged';
     let more: boolean;
     try {
-      more = this.comparison.update(renderer, this.env, this.lut, s, FRAME_WORK_MS);
+      more = this.comparison.update(renderer, this.env, this.lut, s, budgetMs);
     } catch (e) {
       this.status = 'error';
       this.error = `The IBL pipeline failed: ${e instanceof Error ? e.message : String(e)}`;
       console.error(`[pbr] ${this.error}`, e);
-      this.onChange('all');
+      this.changed('all');
       return;
     }
     const state = this.comparison.state;
@@ -154,8 +172,14 @@ export class IblEngine {
     const changed = fingerprint !== this.lastState;
     this.lastState = fingerprint;
     const nowReady = this.status !== 'precomputing';
-    if (firstFrame || (nowReady && !wasReady)) this.onChange('all');
-    else if (changed || more) this.onChange('comparison');
+    if (firstFrame || (nowReady && !wasReady)) this.changed('all');
+    else if (changed) this.changed('comparison');
+    else if (more) this.onChange('comparison');
+  }
+
+  private changed(scope: ChangeScope): void {
+    this.version++;
+    this.onChange(scope);
   }
 
   /** After a lost context came back: every GPU result is gone; start again. */
@@ -166,9 +190,10 @@ export class IblEngine {
     this.comparison = new IblComparison();
     this.env = null;
     this.lut = null;
+    this.lutSteps = null;
     this.lastState = '';
     if (this.image) this.status = 'precomputing';
-    this.onChange('all');
+    this.changed('all');
   }
 
   dispose(): void {

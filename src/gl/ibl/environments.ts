@@ -17,6 +17,7 @@ import { directionFromAngles } from '../material/view';
 import { FURNACE_RADIANCE } from '../furnace/estimator';
 import { ANALYTIC_ENV_HEIGHT, ANALYTIC_ENV_WIDTH } from './constants';
 import { texelDirection, texelOf, texelSolidAngle, type EquirectImage } from './equirect';
+import { markStage } from '../core/userTiming';
 
 import { environmentInfo, type EnvironmentId } from './environmentList';
 
@@ -155,7 +156,12 @@ async function generate(id: EnvironmentId): Promise<EquirectImage> {
       return sunSkyImage();
     case 'texel':
       return singleTexelImage();
-    default:
-      return decodeExr(dataUrlBytes(await EXR_MODULES[id]()));
+    default: {
+      const url = await EXR_MODULES[id]();
+      const t0 = performance.now();
+      const image = decodeExr(dataUrlBytes(url));
+      markStage(`ibl/${id} EXR decode`, t0);
+      return image;
+    }
   }
 }

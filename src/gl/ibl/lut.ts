@@ -1,6 +1,7 @@
 /**
  * The DFG LUT (scale, bias) of the split sum. The widget uses the page's one LUT per geometry
- * model, src/gl/lut/dfgLut.ts's getDfgLut (shared with every other widget); the texture holds node
+ * model, src/gl/lut/dfgLut.ts's getDfgLut (shared with every other widget; <pbr-ibl> has it drawn in
+ * steps first, dfgLutSteps); the texture holds node
  * values at n.v = i / (N - 1), roughness = j / (N - 1), sampled with dfgLookup (shaders/brdf/integrate/lutCoords.glsl).
  *
  * `buildDfgLut` renders the same shader, shaders/lut/dfgLut.frag, at any size, sample count and
@@ -14,8 +15,8 @@ import { buildShader } from '../core/shaderLoader';
 import { floatTarget } from '../core/targets';
 import { defineUniforms } from '../core/uniforms';
 import { dfgLutDefines, type DfgLutStrategy } from '../lut/defines';
-import { DFG_LUT_DEFAULT_SIZE, getDfgLut } from '../lut/dfgLut';
-import { syncRead } from './timing';
+import { DFG_LUT_DEFAULT_SIZE, dfgLutMs, getDfgLut } from '../lut/dfgLut';
+import { syncRead } from '../core/gpuSteps';
 
 export type LutStrategy = DfgLutStrategy;
 
@@ -74,10 +75,15 @@ export function getLut(renderer: THREE.WebGLRenderer, geometry: GeometryModel): 
   let lut = luts.get(geometry);
   if (!lut) {
     const t0 = performance.now();
+    const progressive = dfgLutMs(renderer, geometry);
     const texture = getDfgLut(renderer, geometry);
     const target = (texture as THREE.Texture & { renderTarget?: THREE.WebGLRenderTarget }).renderTarget;
-    if (target) syncRead(renderer, target);
-    lut = { texture, size: DFG_LUT_DEFAULT_SIZE, ms: target ? performance.now() - t0 : Number.NaN, source: 'src/gl/lut/dfgLut.ts', options: null };
+    let ms = progressive;
+    if (Number.isNaN(progressive) && target) {
+      syncRead(renderer, target);
+      ms = performance.now() - t0;
+    }
+    lut = { texture, size: DFG_LUT_DEFAULT_SIZE, ms, source: 'src/gl/lut/dfgLut.ts', options: null };
     luts.set(geometry, lut);
   }
   return lut;

@@ -26,11 +26,12 @@
 import * as THREE from 'three';
 import type { GeometryModel } from '../../brdf/index';
 import { GEOMETRY_MODELS } from '../../brdf/index';
-import { drawFullscreen } from '../core/fullscreenPass';
+import { compileFullscreen, drawFullscreen } from '../core/fullscreenPass';
 import { createProgram, programCache } from '../core/programs';
 import { buildShader } from '../core/shaderLoader';
 import { filterableFloatType, floatTarget } from '../core/targets';
 import { defineUniforms } from '../core/uniforms';
+import { bandSizer, syncRead, warmUp, type Rect, type Steps } from '../core/gpuSteps';
 import { dfgLutDefines, type DfgLutStrategy } from './defines';
 
 /**
@@ -52,6 +53,10 @@ interface LutEntry {
   geometry: GeometryModel;
   size: number;
   generations: number;
+  /** Rows written so far (size: complete). dfgLutSteps writes them a band at a time. */
+  rows: number;
+  /** GPU time of the bands that made it (ms, each timed to a read-back); NaN for a one-draw generate(). */
+  ms: number;
   /** readDfgLut's read-back of the current contents; null until read and after each generate(). */
   nodes: Float32Array | null;
 }
@@ -66,6 +71,37 @@ let totalGenerations = 0;
 
 /** The shared LUT of a geometry model (generated on the first call for this renderer). */
 export function getDfgLut(renderer: THREE.WebGLRenderer, geometry: GeometryModel, size = DFG_LUT_DEFAULT_SIZE): THREE.Texture {
+  const entry = lutEntry(renderer, geometry, size);
+  if (entry.rows < size) generate(renderer, entry);
+  return entry.target.texture;
+}
+
+/**
+ * The same LUT, drawn a band of rows per step (src/gl/core/gpuSteps.ts) so that a page keeps
+ * responding while it is made (one draw of it took 800 ms here). Ends once the LUT is complete;
+ * getDfgLut then returns it without drawing.
+ */
+export function* dfgLutSteps(renderer: THREE.WebGLRenderer, geometry: GeometryModel, size = DFG_LUT_DEFAULT_SIZE): Steps {
+  const entry = lutEntry(renderer, geometry, size);
+  if (entry.rows >= size) return;
+  const material = lutMaterial(geometry, size);
+  const drawRows = (rect: Rect) => drawFullscreen(renderer, material, { target: entry.target, scissor: rect });
+  yield* warmUp(renderer, material, drawRows, () => compileFullscreen(renderer, material, { target: entry.target }), false);
+  while (entry.rows < size) {
+    const rows = Math.min(size - entry.rows, bandSizer.rows('dfg-lut', size * DFG_LUT_SAMPLES, size));
+    const t0 = performance.now();
+    drawRows({ x: 0, y: entry.rows, width: size, height: rows });
+    syncRead(renderer, entry.target);
+    const ms = performance.now() - t0;
+    bandSizer.record('dfg-lut', rows, size * DFG_LUT_SAMPLES, ms);
+    entry.ms += ms;
+    entry.rows += rows;
+    if (entry.rows >= size) finished(entry);
+    yield 'step';
+  }
+}
+
+function lutEntry(renderer: THREE.WebGLRenderer, geometry: GeometryModel, size: number): LutEntry {
   if (!GEOMETRY_MODELS.includes(geometry)) throw new RangeError(`getDfgLut: unknown geometry model "${String(geometry)}"`);
   if (!Number.isInteger(size) || size < 2 || size > 1024) throw new RangeError(`getDfgLut: size must be an integer in [2, 1024], got ${size}`);
   const luts = rendererLuts(renderer);
@@ -73,11 +109,10 @@ export function getDfgLut(renderer: THREE.WebGLRenderer, geometry: GeometryModel
   let entry = luts.get(key);
   if (!entry) {
     const target = floatTarget(size, size, { name: `dfg-lut/${geometry}/${size}`, filter: 'linear', type: filterableFloatType(renderer) });
-    entry = { target, geometry, size, generations: 0, nodes: null };
+    entry = { target, geometry, size, generations: 0, rows: 0, ms: 0, nodes: null };
     luts.set(key, entry);
-    generate(renderer, entry);
   }
-  return entry.target.texture;
+  return entry;
 }
 
 /** How many LUTs were rendered on this page (each geometry and size once, plus context restores). */
@@ -125,7 +160,10 @@ function rendererLuts(renderer: THREE.WebGLRenderer): RendererLuts {
     perRenderer.set(renderer, created);
     // three.js re-initialises its state in its own listener, registered before this one.
     renderer.domElement.addEventListener('webglcontextrestored', () => {
-      for (const entry of created.values()) generate(renderer, entry);
+      for (const entry of created.values()) {
+        entry.rows = 0;
+        generate(renderer, entry);
+      }
     });
   }
   return luts;
@@ -145,8 +183,25 @@ function lutMaterial(geometry: GeometryModel, size: number): THREE.RawShaderMate
   ).material;
 }
 
+/** Draw the rows not yet written, at once (all of them after a context restore). */
 function generate(renderer: THREE.WebGLRenderer, entry: LutEntry): void {
-  drawFullscreen(renderer, lutMaterial(entry.geometry, entry.size), { target: entry.target }); // every texel is written
+  const { size } = entry;
+  drawFullscreen(renderer, lutMaterial(entry.geometry, size), {
+    target: entry.target,
+    scissor: { x: 0, y: entry.rows, width: size, height: size - entry.rows },
+  });
+  entry.rows = size;
+  entry.ms = Number.NaN;
+  finished(entry);
+}
+
+/** The GPU time of the LUT's bands (dfgLutSteps), NaN if it was drawn at once or is not complete. */
+export function dfgLutMs(renderer: THREE.WebGLRenderer, geometry: GeometryModel, size = DFG_LUT_DEFAULT_SIZE): number {
+  const entry = rendererLuts(renderer).get(`${geometry}/${size}`);
+  return entry && entry.rows >= size ? entry.ms : Number.NaN;
+}
+
+function finished(entry: LutEntry): void {
   entry.nodes = null;
   entry.generations++;
   totalGenerations++;

@@ -26,6 +26,7 @@
  */
 import type { PropertyValues } from '@lit/reactive-element';
 import type { ChangeScope } from '../../gl/ibl/engine';
+import { PRESENT_INTERVAL_MS } from '../../gl/core/gpuSteps';
 import { IBL_SCHEMA, type IblParamName, type IblParams, type IblSchema } from '../../state/ibl';
 import type { ParamChange } from '../../state/schema';
 import { PbrElement, defineWidget } from '../base/element';
@@ -72,6 +73,9 @@ export class PbrIbl extends PbrElement<IblSchema> {
   private readonly frame: HTMLElement;
   private readonly status: HTMLElement;
   private invalidationQueued: ChangeScope | null = null;
+  /** When the read-outs were last rebuilt, and the rebuild waiting for its turn (renderReadouts). */
+  private readoutsAt = 0;
+  private readoutsTimer: ReturnType<typeof setTimeout> | 0 = 0;
   private readyWaiters: (() => void)[] = [];
 
   constructor() {
@@ -190,8 +194,9 @@ export class PbrIbl extends PbrElement<IblSchema> {
       const s = this.invalidationQueued ?? 'comparison';
       this.invalidationQueued = null;
       this.views.invalidate(s);
-      this.renderAll();
-      if (this.ctx.engine?.status === 'converged') this.resolveWaiters();
+      const converged = this.ctx.engine?.status === 'converged';
+      this.renderReadouts(s === 'all' || converged);
+      if (converged) this.resolveWaiters();
     });
   }
 
@@ -199,6 +204,23 @@ export class PbrIbl extends PbrElement<IblSchema> {
     const waiters = this.readyWaiters;
     this.readyWaiters = [];
     for (const w of waiters) w();
+  }
+
+  /**
+   * The read-outs follow the engine's progress at most every PRESENT_INTERVAL_MS, as the pictures
+   * do (each rebuild of the tables costs the page a style and layout pass); `now` for a new stage
+   * or the converged result.
+   */
+  private renderReadouts(now: boolean): void {
+    const wait = PRESENT_INTERVAL_MS - (performance.now() - this.readoutsAt);
+    if (now || wait <= 0) {
+      clearTimeout(this.readoutsTimer);
+      this.readoutsTimer = 0;
+      this.readoutsAt = performance.now();
+      this.renderAll();
+    } else if (!this.readoutsTimer) {
+      this.readoutsTimer = setTimeout(() => this.renderReadouts(true), wait);
+    }
   }
 
   private renderAll(): void {

@@ -8,6 +8,7 @@ import type { WebGLRenderer } from 'three';
 import type { RenderClient } from '../../gl/core/renderer';
 import type { DisplayOptions } from '../../gl/ibl/display';
 import type { ChangeScope, IblEngine } from '../../gl/ibl/engine';
+import { compileWait, PRESENT_INTERVAL_MS } from '../../gl/core/gpuSteps';
 import { environmentInfo } from '../../gl/ibl/environmentList';
 import { BACKGROUND } from '../../gl/material/view';
 import type { IblParams } from '../../state/ibl';
@@ -37,16 +38,41 @@ export interface DrawFrame {
 /** A drawer of one view (the views' `draw` methods). */
 export type Drawer = (kind: ViewKind, frame: DrawFrame) => void;
 
-/** One canvas as a client of the page renderer. */
+/** One canvas as a client of the page renderer: `paint` returns whether it drew a new picture. */
 export class ViewClient implements RenderClient {
   constructor(
     readonly renderId: string,
     readonly canvas: HTMLCanvasElement,
-    private readonly paint: (r: WebGLRenderer, w: number, h: number) => void,
+    private readonly paint: (r: WebGLRenderer, w: number, h: number) => boolean,
   ) {}
-  draw(renderer: WebGLRenderer, width: number, height: number): void {
-    this.paint(renderer, width, height);
+  draw(renderer: WebGLRenderer, width: number, height: number): boolean {
+    return this.paint(renderer, width, height);
   }
+}
+
+/** What a view last showed: the engine's version then (-1: the blank), when, and at what size. */
+interface Shown {
+  version: number;
+  at: number;
+  width: number;
+  height: number;
+  /** A change that is not the engine's progress (parameters, display, a new stage): draw at once. */
+  forced: boolean;
+  /** A redraw asked for when a withheld picture is due. */
+  timer: ReturnType<typeof setTimeout> | 0;
+}
+
+/**
+ * Whether a view draws now. While the engine's work goes on, a comparison view shows its
+ * progress at most every PRESENT_INTERVAL_MS (each picture costs a display pass and a copy);
+ * the first picture, the converged one, a new size and any other change are drawn at once.
+ * The blank (before the precomputation is ready) is drawn once.
+ */
+function pictureDue(shown: Shown, version: number, ready: boolean, converged: boolean, width: number, height: number): boolean {
+  if (shown.forced || width !== shown.width || height !== shown.height) return true;
+  if (!ready) return shown.version !== -1;
+  if (version === shown.version) return false;
+  return converged || shown.version === -1 || performance.now() - shown.at >= PRESENT_INTERVAL_MS;
 }
 
 /**
@@ -55,8 +81,10 @@ export class ViewClient implements RenderClient {
  * and `onRelease` once the widget has left the page (./../base/renderer.ts).
  */
 export class IblViews {
-  private readonly views = new Map<ViewKind, { client: ViewClient; handle: RendererHandle }>();
+  private readonly views = new Map<ViewKind, { client: ViewClient; handle: RendererHandle; shown: Shown }>();
   private readonly drawers = new Map<ViewKind, Drawer>();
+  /** This frame's decision (see paint), reset after the frame's task. */
+  private frame: { presenting: boolean } | null = null;
 
   constructor(
     private readonly host: ReactiveControllerHost,
@@ -71,7 +99,7 @@ export class IblViews {
     const client = new ViewClient(`${this.renderId}/${kind}`, canvas, (r, w, h) => this.paint(kind, r, w, h));
     // The first view's handle speaks for the widget: restore and release.
     const handle = new RendererHandle(this.host, client, this.views.size === 0 ? { onRestored: this.onRestored, onRelease: this.onRelease } : {});
-    this.views.set(kind, { client, handle });
+    this.views.set(kind, { client, handle, shown: { version: -2, at: 0, width: 0, height: 0, forced: true, timer: 0 } });
     this.drawers.set(kind, drawer);
   }
 
@@ -86,23 +114,68 @@ export class IblViews {
   /** Mark views dirty: `kinds`, or (without) every view for 'all' and the comparison ones otherwise. */
   invalidate(scope: ChangeScope, kinds?: readonly ViewKind[]): void {
     const targets = kinds ?? (scope === 'all' ? [...this.views.keys()] : COMPARISON_VIEWS);
-    for (const k of targets) this.views.get(k)?.handle.invalidate();
+    for (const k of targets) {
+      const view = this.views.get(k);
+      if (!view) continue;
+      // 'comparison' is the engine's progress; everything else is drawn at once.
+      if (scope === 'all') view.shown.forced = true;
+      view.handle.invalidate();
+    }
   }
 
-  private paint(kind: ViewKind, renderer: WebGLRenderer, width: number, height: number): void {
+  private paint(kind: ViewKind, renderer: WebGLRenderer, width: number, height: number): boolean {
     const { mods, engine, params: p } = this.ctx;
+    const view = this.views.get(kind)!;
     if (!mods || !engine) {
       renderBlank(renderer);
-      return;
+      return true;
     }
-    engine.update(renderer);
-    const exposure = environmentInfo(p.environment).exposure + p.exposure;
-    const options = { width, height, scene: p.scene, exposure, toneMapping: p.toneMapping };
-    const frame: DrawFrame = { renderer, display: mods.display, engine, params: p, options };
-    const ready = engine.status === 'converging' || engine.status === 'converged';
     // The environment shows as soon as it is decoded; the rest waits for the precomputation.
-    if (kind !== 'environment' && (!ready || !engine.env)) mods.display.drawBlank(renderer);
-    else this.drawers.get(kind)!(kind, frame);
+    const ready = () => (engine.status === 'converging' || engine.status === 'converged') && engine.env !== null;
+    // A program is compiling on the GPU: anything drawn now would wait for it.
+    if (compileWait(renderer).pending) {
+      queueMicrotask(() => view.handle.invalidate());
+      return false;
+    }
+    const isDue = pictureDue(view.shown, engine.version, kind === 'environment' || ready(), engine.status === 'converged', width, height);
+    if (!this.frame) {
+      // Decided by the frame's first view (the renderer takes turns, src/gl/core/renderer.ts):
+      // present what is due and do no work, or do the engine's work and present nothing (a
+      // picture and a frame of work together would make one task too long).
+      this.frame = { presenting: isDue };
+      queueMicrotask(() => (this.frame = null));
+      if (!isDue) engine.update(renderer, mods.engine.FRAME_WORK_MS);
+      // A frame of pictures leaves the work for the next: ask for it.
+      else if (engine.status === 'precomputing' || engine.status === 'converging') queueMicrotask(() => view.handle.invalidate());
+    }
+    if (!this.frame.presenting || !isDue) {
+      this.redrawLater(view);
+      return false;
+    }
+    const blank = kind !== 'environment' && !ready();
+    if (blank) mods.display.drawBlank(renderer);
+    else {
+      const exposure = environmentInfo(p.environment).exposure + p.exposure;
+      const options = { width, height, scene: p.scene, exposure, toneMapping: p.toneMapping };
+      this.drawers.get(kind)!(kind, { renderer, display: mods.display, engine, params: p, options });
+      if (mods.display.takeWarming()) {
+        queueMicrotask(() => view.handle.invalidate());
+        return false;
+      }
+    }
+    clearTimeout(view.shown.timer);
+    view.shown = { version: blank ? -1 : engine.version, at: performance.now(), width, height, forced: false, timer: 0 };
+    return true;
+  }
+
+  /** A withheld picture is drawn when it is due, even if the engine has nothing more to report by then. */
+  private redrawLater(view: { handle: RendererHandle; shown: Shown }): void {
+    if (view.shown.timer) return;
+    const wait = Math.max(0, PRESENT_INTERVAL_MS - (performance.now() - view.shown.at));
+    view.shown.timer = setTimeout(() => {
+      view.shown.timer = 0;
+      view.handle.invalidate();
+    }, wait);
   }
 }
 

@@ -1,0 +1,117 @@
+/**
+ * The page stays responsive while a widget precomputes: every pass of <pbr-ibl>'s pipeline, the
+ * DFG LUT and three.js's PMREM is drawn in frame-sized bands (src/gl/core/gpuSteps.ts), a
+ * program's compile and first draw are waited for on a fence, the environment is decoded and
+ * summed in a worker (src/gl/ibl/prepared.ts), and a frame either works or shows a picture.
+ * Watched with the Long Tasks API; the pieces are checked to give what one draw gives.
+ */
+import { expect, test, type Page } from '@playwright/test';
+import { captureConsole } from './helpers';
+import { openIbl, waitConverged } from './helpers/ibl';
+import type { compareLut, comparePmrem } from './fixtures/steps';
+
+/**
+ * The bar (issue "Hold up on anyone's page", item 3): no task over 100 ms on this machine. Shader
+ * compiles are the exception the browser leaves us: Chromium translates and links GLSL on the
+ * main thread at a program's first use, and SwiftShader has no KHR_parallel_shader_compile (the
+ * split-sum program's link takes 130 to 150 ms here), so on a first visit a task that holds a
+ * program's first use (a "pbr compile" or "pbr first draw" measure) may be longer.
+ */
+const LONG_TASK_MS = 100;
+
+interface Span {
+  name: string;
+  start: number;
+  end: number;
+}
+
+/** Record the page's long tasks from the start (the Long Tasks API reports tasks over 50 ms). */
+async function watchLongTasks(page: Page): Promise<void> {
+  await page.addInitScript(() => {
+    const tasks: { start: number; end: number }[] = [];
+    (window as unknown as { __longTasks: typeof tasks }).__longTasks = tasks;
+    new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) tasks.push({ start: e.startTime, end: e.startTime + e.duration });
+    }).observe({ type: 'longtask', buffered: true });
+  });
+}
+
+async function spans(page: Page): Promise<{ tasks: Span[]; measures: Span[] }> {
+  return page.evaluate(() => ({
+    tasks: (window as unknown as { __longTasks: { start: number; end: number }[] }).__longTasks.map((t) => ({ name: 'task', ...t })),
+    measures: performance.getEntriesByType('measure').map((m) => ({ name: m.name, start: m.startTime, end: m.startTime + m.duration })),
+  }));
+}
+
+const overlaps = (a: Span, b: Span) => a.start < b.end && b.start < a.end;
+const ms = (t: Span) => Math.round(t.end - t.start);
+/** A task, and the measures inside it (what it was doing), for the failure message. */
+const describe = (t: Span, measures: Span[]) =>
+  `${ms(t)} ms at ${Math.round(t.start)}: ${measures
+    .filter((m) => overlaps(t, m) && m.end - m.start > 1)
+    .map((m) => `${m.name} ${ms(m)}`)
+    .join(', ')}`;
+
+test.describe.configure({ mode: 'serial' });
+
+test('no task over 100 ms while <pbr-ibl> precomputes, bar a program first use; none at all for a second environment', async ({ page }) => {
+  test.setTimeout(240_000);
+  await watchLongTasks(page);
+  const log = captureConsole(page);
+  await openIbl(page, { environment: 'studio', 'ground-truth-samples': 16 });
+  await waitConverged(page);
+  const first = await spans(page);
+  // From the first precomputation step (the page's own start-up, module evaluation, is not precomputing).
+  const from = Math.min(...first.measures.filter((m) => m.name.startsWith('pbr ')).map((m) => m.start));
+  const firstUses = first.measures.filter((m) => /^pbr (compile|first draw) /.test(m.name));
+  expect(firstUses.length, 'programs warmed up on a fence before their first real draw').toBeGreaterThan(5);
+  const long = first.tasks.filter((t) => t.end > from && ms(t) > LONG_TASK_MS);
+  const unexplained = long.filter((t) => !firstUses.some((m) => overlaps(t, m)));
+  expect(
+    unexplained.map((t) => describe(t, first.measures)),
+    'long tasks without a program first use',
+  ).toEqual([]);
+  // The environment was decoded and summed in the worker: no decode on the page's timeline.
+  expect(first.measures.filter((m) => m.name.includes('EXR decode'))).toEqual([]);
+
+  // Every program is compiled now: a new environment's whole precomputation, and its ground truth.
+  const before = await page.evaluate(() => performance.now());
+  await page.evaluate(() => ((document.getElementById('ibl') as HTMLElement & { environment: string }).environment = 'sky'));
+  const r = await waitConverged(page);
+  expect(r.params.environment).toBe('sky');
+  const second = await spans(page);
+  const longer = second.tasks.filter((t) => t.start > before && ms(t) > LONG_TASK_MS);
+  expect(
+    longer.map((t) => describe(t, second.measures)),
+    'tasks over 100 ms during the second precomputation',
+  ).toEqual([]);
+  // The precomputation's programs were not made again (a view that scrolls into view may still warm its display mode up).
+  const again = second.measures.filter((m) => m.start > before && /^pbr (compile|first draw) /.test(m.name) && !m.name.includes('display/'));
+  expect(again.map((m) => m.name)).toEqual([]);
+  expect(log.errors).toEqual([]);
+});
+
+test("three.js's PMREM drawn in bands is the PMREM one fromEquirectangular call makes, value for value", async ({ page }) => {
+  test.setTimeout(180_000);
+  await page.goto('/tests/e2e/fixtures/steps.html');
+  const c = await page.evaluate(async () => {
+    const m = (await import('/tests/e2e/fixtures/steps.ts' as string)) as { comparePmrem: typeof comparePmrem };
+    return m.comparePmrem('sun-sky');
+  });
+  // Every level, far more steps than one per level and face: the bands were really split.
+  expect(c.levels).toBeGreaterThan(5);
+  expect(c.steps).toBeGreaterThan(6 * c.levels);
+  expect(c.mean).toBeGreaterThan(0.01);
+  // The same programs, uniforms, cameras and pixels: identical, not merely close.
+  expect({ differing: c.differing, maxAbs: c.maxAbs }).toEqual({ differing: 0, maxAbs: 0 });
+});
+
+test('the DFG LUT drawn in bands is the LUT one draw of its shader makes', async ({ page }) => {
+  await page.goto('/tests/e2e/fixtures/steps.html');
+  const c = await page.evaluate(async () => {
+    const m = (await import('/tests/e2e/fixtures/steps.ts' as string)) as { compareLut: typeof compareLut };
+    return m.compareLut();
+  });
+  expect(c.steps).toBeGreaterThan(2);
+  expect({ differing: c.differing, maxAbs: c.maxAbs }).toEqual({ differing: 0, maxAbs: 0 });
+});
