@@ -7,10 +7,11 @@
  * the whole pass would there), each sized to about STEP_MS from the time the previous bands took.
  *
  * A program's first use is the other long wait: the link, and SwiftShader building its pipeline
- * on the first draw (100 to 1,200 ms for the IBL programs here), both in the GPU process, where
- * the first query or read-back after them waits. `warmUp` has the program linked, then drawn on
- * one pixel, each followed by a fence, and lets the page go on; the work resumes when the fence
- * has signalled (`compileWait(renderer).pending`, polled once a frame, never blocks).
+ * on the first draw (100 to 1,200 ms for the IBL programs here), both off the page's thread,
+ * but the first query or read-back after them waits for them. `warmUp` has the program linked
+ * (`prelink`), leaves the link LINK_WAIT_MS, then draws the program on one pixel followed by a
+ * fence, and lets the page go on meanwhile; the work resumes when the fence has signalled
+ * (`compileWait(renderer).pending`, polled once a frame, never blocks).
  *
  * Everything here runs as generators: a stage `yield`s after each step, and its driver decides
  * whether the frame has time for another.
@@ -19,7 +20,7 @@ import { markStage } from './userTiming';
 import { HalfFloatType, type WebGLCubeRenderTarget, type WebGLRenderTarget, type WebGLRenderer } from 'three';
 
 /** GPU time one step aims at (ms): a frame's step, its read-back and the page's own work stay well under 100 ms. */
-export const STEP_MS = 20;
+export const STEP_MS = 16;
 /**
  * Fewest rows in a band: SwiftShader shares a draw's rows among its threads, so a band of one
  * row leaves a core idle (a 128-pixel row of three.js's GGX pass took 12 ms alone, 7 ms a row in
@@ -94,36 +95,66 @@ export function compileWait(renderer: WebGLRenderer): FenceWait {
   return f;
 }
 
-/** How far a program is from its first real draw: linked (phase 1 done), or drawn once (warm). */
-type WarmState = 'linked' | 'warm';
+/**
+ * How long a linked program is left before its first draw (ms). The browser links in the
+ * background (ANGLE's worker threads), but the first query of the program waits for the link to
+ * end, on the page's thread: 130 to 150 ms for the split-sum program here, 30 ms once the link
+ * has had this long. The fence does not cover the link, so the wait is by the clock.
+ */
+export const LINK_WAIT_MS = 300;
+
+/** How far a program is from its first real draw: linked at a time, or drawn once (warm). */
+type WarmState = { linkedAt: number } | 'warm';
 const warmth = new WeakMap<WebGLRenderer, WeakMap<object, WarmState>>();
 
-/**
- * Before the first real draw with `program` (a material, or any object naming a set of
- * programs), in two phases, each ending on the fence: `compile` has three.js compile and link
- * it (the driver links in its own time), then `draw` draws it once on WARM_UP_RECT (SwiftShader
- * builds its pipeline). Returns whether it started a phase (the caller then waits for
- * `compileWait(renderer).pending` to clear, and calls again); false once the program is warm.
- */
-export function startWarmUp(renderer: WebGLRenderer, program: object, draw: (rect: Rect) => void, compile?: () => void): boolean {
+function statesOf(renderer: WebGLRenderer): WeakMap<object, WarmState> {
   let states = warmth.get(renderer);
   if (!states) {
     states = new WeakMap();
     warmth.set(renderer, states);
   }
-  const state = states.get(program);
-  if (state === 'warm') return false;
-  const name = (program as { name?: string }).name || 'program';
+  return states;
+}
+
+function nameOf(program: object): string {
+  return (program as { name?: string }).name || 'program';
+}
+
+/**
+ * Have `program` compiled and linked now (`compile`), without drawing, if it is not already:
+ * its link then runs in the background while other work goes on (a page starts the links of
+ * the programs it will need, one a step). Returns whether it compiled.
+ */
+export function prelink(renderer: WebGLRenderer, program: object, compile: () => void): boolean {
+  const states = statesOf(renderer);
+  if (states.has(program)) return false;
   const t0 = performance.now();
+  compile();
+  states.set(program, { linkedAt: performance.now() });
+  markStage(`compile ${nameOf(program)}`, t0);
+  return true;
+}
+
+/**
+ * Before the first real draw with `program` (a material, or any object naming a set of
+ * programs), in two phases: `compile` has three.js compile and link it (prelink), and
+ * LINK_WAIT_MS later `draw` draws it once on WARM_UP_RECT (SwiftShader builds its pipeline
+ * then), followed by the fence. Returns true while the program is not ready (the caller waits:
+ * for the clock, or for `compileWait(renderer).pending` to clear, and calls again); false once
+ * it is warm. Without `compile` the first phase is the draw itself.
+ */
+export function startWarmUp(renderer: WebGLRenderer, program: object, draw: (rect: Rect) => void, compile?: () => void): boolean {
+  const state = statesOf(renderer).get(program);
+  if (state === 'warm') return false;
   if (state === undefined && compile) {
-    compile();
-    states.set(program, 'linked');
-    markStage(`compile ${name}`, t0);
-  } else {
-    draw(WARM_UP_RECT);
-    states.set(program, 'warm');
-    markStage(`first draw ${name}`, t0);
+    prelink(renderer, program, compile);
+    return true;
   }
+  if (state !== undefined && performance.now() - state.linkedAt < LINK_WAIT_MS) return true;
+  const t0 = performance.now();
+  draw(WARM_UP_RECT);
+  statesOf(renderer).set(program, 'warm');
+  markStage(`first draw ${nameOf(program)}`, t0);
   compileWait(renderer).start();
   return true;
 }
@@ -201,7 +232,9 @@ export function runSteps(renderer: WebGLRenderer, steps: Steps, budgetMs: number
   const start = performance.now();
   for (;;) {
     if (compileWait(renderer).pending) return false;
-    if (steps.next().done) return true;
-    if (!timeForAnother(start, budgetMs)) return false;
+    const r = steps.next();
+    if (r.done) return true;
+    // 'wait': a program is linking or compiling; the next frame goes on.
+    if (r.value === 'wait' || !timeForAnother(start, budgetMs)) return false;
   }
 }

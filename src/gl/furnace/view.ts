@@ -18,7 +18,7 @@ import { Vector4 } from 'three';
 import type { GeometryModel, Vec3 } from '../../brdf/index';
 import { REC709_LUMINANCE } from '../../color/luminance';
 import { compileFullscreen, drawFullscreen } from '../core/fullscreenPass';
-import { startWarmUp, type Rect } from '../core/gpuSteps';
+import { prelink, startWarmUp, type Rect } from '../core/gpuSteps';
 import { createProgram, programCache, type Program } from '../core/programs';
 import { buildShader } from '../core/shaderLoader';
 import { floatTarget } from '../core/targets';
@@ -204,25 +204,12 @@ export class FurnaceView {
     const fast = fastProgram(s).material;
     const truth = truthProgram(s).material;
     const display = displayProgram().material;
+    // All three links start at once (they run in the background), then each is drawn once.
+    for (const m of [fast, truth, display]) prelink(renderer, m, () => compileFullscreen(renderer, m, { target: null }));
     return (
-      startWarmUp(
-        renderer,
-        fast,
-        (r) => this.renderFast(renderer, r),
-        () => compileFullscreen(renderer, fast, { target: this.fast }),
-      ) ||
-      startWarmUp(
-        renderer,
-        truth,
-        (r) => this.drawTruth(renderer, 1, r),
-        () => compileFullscreen(renderer, truth, { target: this.sums![0] }),
-      ) ||
-      startWarmUp(
-        renderer,
-        display,
-        () => this.drawDisplayPixel(renderer),
-        () => compileFullscreen(renderer, display, { target: null }),
-      )
+      startWarmUp(renderer, fast, (r) => this.renderFast(renderer, r)) ||
+      startWarmUp(renderer, truth, (r) => this.drawTruth(renderer, 1, r)) ||
+      startWarmUp(renderer, display, () => this.drawDisplayPixel(renderer))
     );
   }
 

@@ -12,7 +12,7 @@ import * as THREE from 'three';
 import type { GeometryModel, Vec3 } from '../../brdf/index';
 import { energyTable, lookupEnergyLost } from '../../brdf/index';
 import { compileFullscreen, drawFullscreen } from '../core/fullscreenPass';
-import { compileWait, drawInBands, runSteps, startWarmUp, syncRead, warmUp, type Rect, type Steps } from '../core/gpuSteps';
+import { compileWait, drawInBands, PRESENT_INTERVAL_MS, runSteps, startWarmUp, syncRead, warmUp, type Rect, type Steps } from '../core/gpuSteps';
 import { floatTarget } from '../core/targets';
 import type { Uniforms } from '../core/uniforms';
 import { getEnergyTexture } from '../material/energyTexture';
@@ -106,8 +106,9 @@ export class IblComparison {
   private gtCount = 0;
   /** Time of a ground-truth sample per pixel (ms), from the last pass: sizes the next one. */
   private gtMsPerSample = 0;
-  /** Time of the last error measure (ms): a frame keeps it free. */
+  /** Time of the last error measure (ms): a frame keeps it free; and when it ended. */
   private measureMs = 0;
+  private measuredAt = 0;
   /** three.js's image being drawn, for the material `key`. */
   private threeJob: { key: string; steps: Steps } | null = null;
   private keys = { splitSum: '', three: '', gt: '' };
@@ -148,16 +149,21 @@ export class IblComparison {
       this.state = { ...this.state, phase: 'precomputing' };
       return true;
     }
-    if (this.step(renderer, env, lut, s, left)) {
+    const done = this.step(renderer, env, lut, s, left);
+    // The errors after a new image at once; after a ground-truth pass as often as a picture
+    // shows them (PRESENT_INTERVAL_MS), and after the last.
+    const due = done === 'image' || this.gtCount >= s.groundTruthSamples || performance.now() - this.measuredAt >= PRESENT_INTERVAL_MS;
+    if (done && due) {
       const t0 = performance.now();
       this.measure(env, s);
-      this.measureMs = performance.now() - t0;
+      this.measuredAt = performance.now();
+      this.measureMs = this.measuredAt - t0;
     }
     return this.gtCount < s.groundTruthSamples || this.keys.three !== materialKey(s);
   }
 
-  /** This frame's work on the images, the most needed first. Returns whether an image changed. */
-  private step(renderer: THREE.WebGLRenderer, env: EnvironmentGpu, lut: DfgLut, s: IblSettings, left: () => number): boolean {
+  /** This frame's work on the images, the most needed first. Returns what changed: an image, a ground-truth pass, or nothing. */
+  private step(renderer: THREE.WebGLRenderer, env: EnvironmentGpu, lut: DfgLut, s: IblSettings, left: () => number): 'image' | 'pass' | false {
     const ssKey = JSON.stringify([materialKey(s), s.irradiance, s.dominantDirection, s.prefilter, s.irradianceSamples]);
     if (ssKey !== this.keys.splitSum) {
       const draw = (r?: Rect) => this.drawSplitSum(renderer, env, lut, s, r);
@@ -170,12 +176,12 @@ export class IblComparison {
         this.resetGroundTruth(renderer);
         this.keys.gt = materialKey(s);
       }
-      return true;
+      return 'image';
     }
     if (this.gtCount > s.groundTruthSamples) {
       // Fewer samples asked for than the sums hold: start again.
       this.resetGroundTruth(renderer);
-      return true;
+      return 'image';
     }
     if (!env.pmremTexture()) {
       // three.js's PMREM, step by step (./pmremSteps.ts), before its image and the ground truth.
@@ -187,7 +193,7 @@ export class IblComparison {
       if (this.threeJob?.key !== threeKey) this.threeJob = { key: threeKey, steps: this.threeImage(renderer, env, s, threeKey) };
       if (!runSteps(renderer, this.threeJob.steps, left())) return false;
       this.threeJob = null;
-      return true;
+      return 'image';
     }
     if (this.gtCount >= s.groundTruthSamples || left() <= 0) return false;
     // What is left of the frame, less the error measure that follows a pass (a pass has at least one sample).
@@ -204,7 +210,7 @@ export class IblComparison {
     )
       return false;
     this.groundTruthPass(renderer, env, s, budget);
-    return true;
+    return 'pass';
   }
 
   /** three.js's image of `s`, a band of rows per step, then read back: its key is `key` once done. */
@@ -373,18 +379,22 @@ export class IblComparison {
     for (let k = 0; k < COMPARE_SIZE * COMPARE_SIZE; k++) {
       if (!this.mask(k) || n === 0) continue;
       pixels++;
-      const truth = this.groundTruthAt(k);
-      meanSum += luminance(truth[0], truth[1], truth[2]);
+      // groundTruthAt(k), without an array per pixel (25,600 of them a measure).
+      const truth0 = g[4 * k]! / n;
+      const truth1 = g[4 * k + 1]! / n;
+      const truth2 = g[4 * k + 2]! / n;
+      const meanY = luminance(truth0, truth1, truth2);
+      meanSum += meanY;
       if (n > 1) {
-        const meanY = luminance(truth[0], truth[1], truth[2]);
         const variance = Math.max(0, g[4 * k + 3]! / n - meanY * meanY) * (n / (n - 1));
         noiseSq += variance / n;
       }
       let pixelS = 0;
       let pixelT = 0;
       for (let c = 0; c < 3; c++) {
-        const dS = this.images.splitSum[4 * k + c]! - truth[c]!;
-        const dT = this.images.three[4 * k + c]! - truth[c]!;
+        const truth = c === 0 ? truth0 : c === 1 ? truth1 : truth2;
+        const dS = this.images.splitSum[4 * k + c]! - truth;
+        const dT = this.images.three[4 * k + c]! - truth;
         acc.ss.sq += dS * dS;
         acc.three.sq += dT * dT;
         pixelS = Math.max(pixelS, Math.abs(dS));

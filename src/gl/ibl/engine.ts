@@ -17,19 +17,35 @@ import type { IblParams } from '../../state/ibl';
 import { environmentGpu, resetEnvironments, type EnvironmentGpu } from './pipeline';
 import { resetLuts } from './lut';
 import { dfgLutSteps, readDfgLut } from '../lut/dfgLut';
-import { runSteps, type Steps } from '../core/gpuSteps';
+import { prelink, runSteps, type Steps } from '../core/gpuSteps';
+import { compileFullscreen } from '../core/fullscreenPass';
+import { DISPLAY_MODES } from './constants';
+import { displayProgram, iblProgram } from './programs';
 
 /**
  * Work per frame before the page gets control back (precomputation steps, ground-truth passes).
  * A frame that does work presents no picture (src/widgets/ibl/views.ts), so with a step's
  * overrun (STEP_MS) and the read-backs the frame's task stays well under 100 ms.
  */
-export const FRAME_WORK_MS = 30;
+export const FRAME_WORK_MS = 25;
 
 export type EngineStatus = 'loading' | 'error' | 'precomputing' | 'converging' | 'converged';
 
 /** What changed, for the element to redraw: the comparison images, or every view. */
 export type ChangeScope = 'comparison' | 'all';
+
+/**
+ * Compile and link, one a step, the programs a widget of this geometry model will draw with
+ * (src/gl/core/gpuSteps.ts prelink): the links run in the background while the LUT and the
+ * environment are made, so no program's first draw waits for its link on the page's thread.
+ */
+function* prelinkPrograms(renderer: THREE.WebGLRenderer, geometry: IblSettings['geometry']): Steps {
+  const stages = (['equirectToCube', 'downsample', 'prefilter', 'irradiance'] as const).map((p) => iblProgram(p, 'schlick-ggx'));
+  const images = (['iblShade', 'groundTruth'] as const).map((p) => iblProgram(p, geometry));
+  for (const { material } of [...stages, ...images, ...DISPLAY_MODES.map(displayProgram)]) {
+    if (prelink(renderer, material, () => compileFullscreen(renderer, material, { target: null }))) yield 'step';
+  }
+}
 
 export function settingsFromParams(p: IblParams): IblSettings {
   return {
@@ -62,6 +78,7 @@ export class IblEngine {
   private loadingId: EnvironmentId | null = null;
   private updatedThisTask = false;
   private lutSteps: { geometry: IblSettings['geometry']; steps: Steps } | null = null;
+  private prelinks: Steps | null = null;
   /** Counts the changes reported to onChange: a view whose last picture has an older version is out of date. */
   version = 0;
   private lastState = '';
@@ -71,6 +88,7 @@ export class IblEngine {
     private readonly onChange: (scope: ChangeScope) => void,
   ) {
     this.settings = settingsFromParams(params);
+    liveEngines.add(this);
     this.load(this.settings.environment);
   }
 
@@ -143,9 +161,13 @@ export class IblEngine {
     this.updatedThisTask = true;
     queueMicrotask(() => (this.updatedThisTask = false));
     const s = this.settings;
-    // The DFG LUT first, a band at a time (src/gl/lut/dfgLut.ts).
-    if (this.lutSteps?.geometry !== s.geometry) this.lutSteps = { geometry: s.geometry, steps: dfgLutSteps(renderer, s.geometry) };
-    if (!runSteps(renderer, this.lutSteps.steps, budgetMs)) {
+    // The links of the programs to come start first (they run in the background), then the DFG
+    // LUT, a band at a time (src/gl/lut/dfgLut.ts).
+    if (this.lutSteps?.geometry !== s.geometry) {
+      this.prelinks = prelinkPrograms(renderer, s.geometry);
+      this.lutSteps = { geometry: s.geometry, steps: dfgLutSteps(renderer, s.geometry) };
+    }
+    if (!runSteps(renderer, this.prelinks!, budgetMs) || !runSteps(renderer, this.lutSteps.steps, budgetMs)) {
       this.onChange('comparison');
       return;
     }
@@ -191,13 +213,20 @@ export class IblEngine {
     this.env = null;
     this.lut = null;
     this.lutSteps = null;
+    this.prelinks = null;
     this.lastState = '';
     if (this.image) this.status = 'precomputing';
     this.changed('all');
   }
 
+  /** The widget left the page: its images go, and with the page's last engine the shared precomputation. */
   dispose(): void {
     this.comparison.dispose();
     this.loadingId = null;
+    liveEngines.delete(this);
+    if (liveEngines.size === 0) resetEnvironments();
   }
 }
+
+/** The engines on the page: the shared precomputation (./pipeline.ts) lives while any does. */
+const liveEngines = new Set<IblEngine>();

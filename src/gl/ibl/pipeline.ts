@@ -156,7 +156,10 @@ export class EnvironmentGpu {
     while (!this.isReady(need)) {
       if (!blocking && compileWait(renderer).pending) break;
       this.task ??= this.nextTask(renderer, need, blocking);
-      if (this.task.next().done) this.task = null;
+      const r = this.task.next();
+      if (r.done) this.task = null;
+      // 'wait': a program is linking or compiling; the next frame goes on.
+      else if (r.value === 'wait') break;
       if (!timeForAnother(start, budgetMs)) break;
     }
     return this.isReady(need);
@@ -352,9 +355,10 @@ export function environmentGpu(id: EnvironmentId, prepared: PreparedEnvironment)
   return env;
 }
 
-/** Drop every precomputed environment (after a context loss their GPU contents are gone). */
+/** Drop every precomputed environment: after a context loss (their GPU contents are gone), or when no <pbr-ibl> is left. */
 export function resetEnvironments(): void {
   for (const e of environments.values()) e.dispose();
   environments.clear();
+  generator?.pmrem.dispose();
   generator = null;
 }

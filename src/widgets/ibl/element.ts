@@ -89,7 +89,7 @@ export class PbrIbl extends PbrElement<IblSchema> {
       this.ctx,
       () => this.ctx.engine?.contextRestored(),
       () => {
-        // Off the page for good: its own images go (the page's shared precomputation stays).
+        // Off the page for good: its own images go (and the page's shared precomputation with the last one).
         this.ctx.engine?.dispose();
         this.ctx.engine = null;
       },
