@@ -142,14 +142,17 @@ export class IblComparison {
   update(renderer: THREE.WebGLRenderer, env: EnvironmentGpu, lut: DfgLut, s: IblSettings, budgetMs: number): boolean {
     const start = performance.now();
     const left = () => budgetMs - (performance.now() - start);
+    // Infinity is the benchmark's blocking mode: no warm-ups, no fences (a fence cannot be polled
+    // within one task), whole passes, as EnvironmentGpu.advance.
+    const blocking = budgetMs === Infinity;
     // A program's first draw is compiling on the GPU: wait for it rather than block the page.
-    if (compileWait(renderer).pending) return true;
+    if (!blocking && compileWait(renderer).pending) return true;
     const need = needFor(s);
     if (!env.advance(renderer, { ...need, pmrem: false }, budgetMs)) {
       this.state = { ...this.state, phase: 'precomputing' };
       return true;
     }
-    const done = this.step(renderer, env, lut, s, left);
+    const done = this.step(renderer, env, lut, s, left, blocking);
     // The errors after a new image at once; after a ground-truth pass as often as a picture
     // shows them (PRESENT_INTERVAL_MS), and after the last.
     const due = done === 'image' || this.gtCount >= s.groundTruthSamples || performance.now() - this.measuredAt >= PRESENT_INTERVAL_MS;
@@ -163,12 +166,19 @@ export class IblComparison {
   }
 
   /** This frame's work on the images, the most needed first. Returns what changed: an image, a ground-truth pass, or nothing. */
-  private step(renderer: THREE.WebGLRenderer, env: EnvironmentGpu, lut: DfgLut, s: IblSettings, left: () => number): 'image' | 'pass' | false {
+  private step(
+    renderer: THREE.WebGLRenderer,
+    env: EnvironmentGpu,
+    lut: DfgLut,
+    s: IblSettings,
+    left: () => number,
+    blocking: boolean,
+  ): 'image' | 'pass' | false {
     const ssKey = JSON.stringify([materialKey(s), s.irradiance, s.dominantDirection, s.prefilter, s.irradianceSamples]);
     if (ssKey !== this.keys.splitSum) {
       const draw = (r?: Rect) => this.drawSplitSum(renderer, env, lut, s, r);
       const { material } = iblProgram('iblShade', s.geometry);
-      if (startWarmUp(renderer, material, draw, () => compileFullscreen(renderer, material, { target: this.splitSumTarget }))) return false;
+      if (!blocking && startWarmUp(renderer, material, draw, () => compileFullscreen(renderer, material, { target: this.splitSumTarget }))) return false;
       draw();
       renderer.readRenderTargetPixels(this.splitSumTarget, 0, 0, COMPARE_SIZE, COMPARE_SIZE, this.images.splitSum);
       this.keys.splitSum = ssKey;
@@ -190,7 +200,7 @@ export class IblComparison {
     }
     const threeKey = materialKey(s);
     if (threeKey !== this.keys.three) {
-      if (this.threeJob?.key !== threeKey) this.threeJob = { key: threeKey, steps: this.threeImage(renderer, env, s, threeKey) };
+      if (this.threeJob?.key !== threeKey) this.threeJob = { key: threeKey, steps: this.threeImage(renderer, env, s, threeKey, blocking) };
       if (!runSteps(renderer, this.threeJob.steps, left())) return false;
       this.threeJob = null;
       return 'image';
@@ -201,6 +211,7 @@ export class IblComparison {
     const { material } = iblProgram('groundTruth', s.geometry);
     const to = { target: this.gtTargets[1 - this.gtIndex]! };
     if (
+      !blocking &&
       startWarmUp(
         renderer,
         material,
@@ -214,7 +225,7 @@ export class IblComparison {
   }
 
   /** three.js's image of `s`, a band of rows per step, then read back: its key is `key` once done. */
-  private *threeImage(renderer: THREE.WebGLRenderer, env: EnvironmentGpu, s: IblSettings, key: string): Steps {
+  private *threeImage(renderer: THREE.WebGLRenderer, env: EnvironmentGpu, s: IblSettings, key: string, blocking: boolean): Steps {
     this.prepareThree(env, s);
     const draw = (r?: Rect) => this.drawThree(renderer, r);
     // The warm-up pixel must be on the mesh (a pixel it does not cover runs no fragment shader): the centre.
@@ -224,7 +235,7 @@ export class IblComparison {
       this.threeScene!.material,
       () => draw(centre),
       () => this.compileThree(renderer),
-      false,
+      blocking,
     );
     const band = (r: Rect): number => {
       const t0 = performance.now();
@@ -232,7 +243,7 @@ export class IblComparison {
       syncRead(renderer, this.threeTarget);
       return performance.now() - t0;
     };
-    yield* drawInBands('three-image', COMPARE_SIZE, COMPARE_SIZE, 1, band, false);
+    yield* drawInBands('three-image', COMPARE_SIZE, COMPARE_SIZE, 1, band, blocking);
     renderer.readRenderTargetPixels(this.threeTarget, 0, 0, COMPARE_SIZE, COMPARE_SIZE, this.images.three);
     this.keys.three = key;
   }
