@@ -46,9 +46,6 @@ export interface PassTarget {
 export function drawFullscreen(renderer: THREE.WebGLRenderer, material: THREE.Material, where: PassTarget): void {
   const { scene, mesh } = pass();
   mesh.material = material;
-  const previous = renderer.getRenderTarget();
-  const previousFace = renderer.getActiveCubeFace();
-  const previousLevel = renderer.getActiveMipmapLevel();
   const autoClear = renderer.autoClear;
   renderer.autoClear = false;
   const t = where.target;
@@ -59,13 +56,9 @@ export function drawFullscreen(renderer: THREE.WebGLRenderer, material: THREE.Ma
     const r = where.scissor;
     if (r) t.scissor.set(r.x, r.y, r.width, r.height);
     t.scissorTest = r !== undefined;
-    renderer.setRenderTarget(t, where.face ?? 0, level);
   }
-  renderer.render(scene, passCamera);
-  if (t) {
-    t.scissorTest = false;
-    renderer.setRenderTarget(previous, previousFace, previousLevel);
-  }
+  withTarget(renderer, where, () => renderer.render(scene, passCamera));
+  if (t) t.scissorTest = false;
   renderer.autoClear = autoClear;
 }
 
