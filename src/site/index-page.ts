@@ -1,3 +1,6 @@
 /** Entry of the index page: page chrome and the widgets (the live sphere at the top). */
 import './page.css';
 import '../widgets/index';
+import { installPageLinks } from './page-links';
+
+installPageLinks(new URL('.', location.href));

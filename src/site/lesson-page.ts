@@ -3,5 +3,8 @@ import 'katex/dist/katex.min.css';
 import './page.css';
 import '../widgets/index';
 import { installTermLinks } from './terms';
+import { installPageLinks } from './page-links';
 
 installTermLinks();
+// Lessons sit one folder below the site's index.
+installPageLinks(new URL('..', location.href));

@@ -13,6 +13,7 @@ import type { Plugin, ResolvedConfig, ViteDevServer } from 'vite';
 import { listLessons, publishedLessons, renderLesson, type LessonMeta } from './lessons.ts';
 import { escapeHtml } from '../format.ts';
 import { renderLessonList } from './template.ts';
+import { SITE_PAGES, type SitePage } from './pages.ts';
 
 export interface LessonsPluginOptions {
   /** Lessons folder, relative to the Vite root. Default 'lessons'. */
@@ -35,6 +36,11 @@ export function lessonsPlugin(options: LessonsPluginOptions = {}): Plugin {
     return listLessons(lessonsDir, root).find((l) => l.slug === slug);
   };
 
+  const sitePageFromId = (id: string): SitePage | undefined => {
+    const abs = path.resolve(id.split('?')[0]!);
+    return SITE_PAGES.find((p) => path.join(root, p.path) === abs);
+  };
+
   const configureDev = (server: ViteDevServer) => {
     server.watcher.add(lessonsDir);
     // A lesson's own page reloads when it or a file it imports changes (Vite's client reloads
@@ -53,6 +59,15 @@ export function lessonsPlugin(options: LessonsPluginOptions = {}): Plugin {
     server.watcher.on('unlink', (f) => reload(f, true));
     server.middlewares.use((req, res, next) => {
       const url = (req.url ?? '').split('?')[0]!;
+      const site = SITE_PAGES.find((p) => `/${p.path}` === url);
+      if (site) {
+        void server.transformIndexHtml(url, site.render(), req.originalUrl).then((html) => {
+          res.statusCode = 200;
+          res.setHeader('Content-Type', 'text/html; charset=utf-8');
+          res.end(html);
+        }, next);
+        return;
+      }
       const m = /^\/lessons\/([^/]+)\.html$/.exec(url);
       if (!m) return next();
       void (async () => {
@@ -92,6 +107,7 @@ export function lessonsPlugin(options: LessonsPluginOptions = {}): Plugin {
       const dir = path.join(r, dirName);
       const input: Record<string, string> = { index: path.join(r, 'index.html') };
       for (const l of listLessons(dir, r)) input[`lessons/${l.slug}`] = path.join(dir, `${l.slug}.html`);
+      for (const p of SITE_PAGES) input[p.path.replace(/\.html$/, '')] = path.join(r, p.path);
       return { build: { rolldownOptions: { input } } };
     },
     configResolved(config: ResolvedConfig) {
@@ -101,9 +117,11 @@ export function lessonsPlugin(options: LessonsPluginOptions = {}): Plugin {
     configureServer: configureDev,
     resolveId(id) {
       const abs = id.startsWith(root) ? id : path.join(root, id);
-      return lessonFromId(abs) ? abs : null;
+      return lessonFromId(abs) || sitePageFromId(abs) ? abs : null;
     },
     load(id) {
+      const site = sitePageFromId(id);
+      if (site) return site.render();
       const meta = lessonFromId(id);
       if (!meta) return null;
       const page = renderLesson(meta, listLessons(lessonsDir, root), root);

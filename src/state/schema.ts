@@ -248,7 +248,16 @@ export function attributeToName(schema: Schema): Map<string, string> {
   return map;
 }
 
-export type ChangeSource = 'attribute' | 'property' | 'control' | 'pointer' | 'keyboard';
+/**
+ * Where a change came from: the page (an attribute or property write), the reader (a control,
+ * the pointer, the keyboard), a state link being opened, or a framing page's postMessage.
+ */
+export type ChangeSource = 'attribute' | 'property' | 'control' | 'pointer' | 'keyboard' | 'link' | 'message';
+
+/** A change the reader made by hand (what a shared link should follow, what may be announced). */
+export function isReaderChange(source: ChangeSource): boolean {
+  return source === 'control' || source === 'pointer' || source === 'keyboard';
+}
 
 export interface ParamChange {
   readonly name: string;

@@ -15,18 +15,23 @@
  * - the common attributes `compact`, `label` and `controls`, declared once here as Lit reactive
  *   properties; a widget lists the ones it has in `static commonAttributes`;
  * - `renderId`, the key of the widget in the page renderer's stats, and the renderer handle of a
- *   widget that draws with the page's one WebGL context (./renderer.ts).
+ *   widget that draws with the page's one WebGL context (./renderer.ts);
+ * - its part of a state link (`linkEntry`, `applyLinkEntry`; src/state/link.ts) and the tools
+ *   row under it: Share… and Full screen (./share.ts).
  *
  * Shadow DOM is made in the constructor (the widgets' views need their elements before the
  * element is connected); the styles are adopted stylesheets (Lit's `static styles`).
  */
 import { ReactiveElement, adoptStyles, type CSSResultGroup, type PropertyValues } from '@lit/reactive-element';
 import type { ChangeSource, ParamChange, ParamStore, Schema, Values } from '../../state/schema';
-import { ParamStore as Store, attributeToName } from '../../state/schema';
+import { ParamStore as Store, attributeToName, sameValue } from '../../state/schema';
+import type { LinkEntry, LinkValue } from '../../state/link';
+import { registerWidgetTag } from './page-state';
+import { createTools } from './share';
 import { unknownAttributeMessage, unknownAttributes } from './attributes';
 import { renderMessageBox, type MessageAction } from './messages';
 import { getPageRenderer, type ContextState } from '../../gl/core/renderer';
-import { attributeText } from '../../format';
+import { attributeText, clip } from '../../format';
 import { setHtml } from './html';
 
 /** Attributes some widgets share, declared once: see `static commonAttributes`. */
@@ -96,6 +101,8 @@ export abstract class PbrElement<S extends Schema> extends ReactiveElement {
   private readonly autoId: string;
   private readonly attributeWatcher = new MutationObserver(() => this.checkUnknownAttributes());
   private readonly nameByAttribute: Map<string, string>;
+  /** Attributes the page's markup gave the element, noted when it first connects (see linkEntry). */
+  private markupAttributes: ReadonlySet<string> | null = null;
 
   constructor() {
     super();
@@ -107,7 +114,7 @@ export abstract class PbrElement<S extends Schema> extends ReactiveElement {
     this.store = new Store(ctor.schema as S);
     this.root = this.attachShadow({ mode: 'open' });
     adoptStyles(this.root, (this.constructor as typeof ReactiveElement).elementStyles);
-    this.root.append(templateOf(ctor).content.cloneNode(true));
+    this.root.append(templateOf(ctor).content.cloneNode(true), createTools(this, ctor.schema));
     this.store.onChange((change) => this.onStoreChange(change));
     this.store.onMessages(() => this.showMessages());
   }
@@ -137,6 +144,7 @@ export abstract class PbrElement<S extends Schema> extends ReactiveElement {
 
   override connectedCallback(): void {
     super.connectedCallback();
+    this.markupAttributes ??= new Set(this.getAttributeNames());
     this.checkUnknownAttributes();
     this.attributeWatcher.observe(this, { attributes: true });
   }
@@ -177,6 +185,80 @@ export abstract class PbrElement<S extends Schema> extends ReactiveElement {
       console.warn(`[pbr] ${message}`);
     }
     this.showMessages();
+  }
+
+  /**
+   * Write one parameter by name, through the schema as an attribute would be (a framing page's
+   * postMessage uses this). Returns whether the name is a parameter; the widget's messages say
+   * whether the value was clamped or refused.
+   */
+  setParam(name: string, value: unknown, source: ChangeSource = 'property'): boolean {
+    if (!Object.hasOwn(this.widgetClass.schema, name)) return false;
+    this.store.set(name as keyof S & string, value, source);
+    return true;
+  }
+
+  /** What the share dialog calls the widget: its label, or its tag. */
+  get shareTitle(): string {
+    return this.label ? `“${this.label}”` : `<${this.localName}>`;
+  }
+
+  /** Attributes that are not schema parameters but are part of the widget's state. */
+  private get stateAttributes(): readonly string[] {
+    const ctor = this.widgetClass;
+    return [...ctor.commonAttributes, ...ctor.extraAttributes];
+  }
+
+  /**
+   * This widget's part of a state link, under `key`. A parameter is in it when it differs from
+   * its default or when the page's markup sets it (so opening the link on that page restores a
+   * value the reader moved back to the default); the other attributes as they are, and null for
+   * one the markup had that is gone. Opening the link applies this over the page's markup.
+   */
+  linkEntry(key: string): LinkEntry {
+    const ctor = this.widgetClass;
+    const markup = this.markupAttributes ?? new Set<string>();
+    const p: Record<string, LinkValue> = {};
+    for (const [name, spec] of Object.entries(ctor.schema)) {
+      const value = this.store.values[name as keyof S & string] as LinkValue;
+      if (!sameValue(value, spec.default) || markup.has(spec.attribute) || this.hasAttribute(spec.attribute))
+        p[name] = Array.isArray(value) ? [...value] : value;
+    }
+    const a: Record<string, string | null> = {};
+    for (const attr of this.stateAttributes) {
+      const text = this.getAttribute(attr);
+      if (text !== null) a[attr] = text;
+      else if (markup.has(attr)) a[attr] = null;
+    }
+    return Object.keys(a).length ? { t: ctor.tag, k: key, p, a } : { t: ctor.tag, k: key, p };
+  }
+
+  /**
+   * Apply a link's entry: every value through the schema, as an attribute would be (so a value
+   * out of range is clamped and said so), every other attribute set or removed. Names the widget
+   * does not have are reported in one message and ignored.
+   */
+  applyLinkEntry(entry: LinkEntry): void {
+    const schema = this.widgetClass.schema;
+    const unknown: string[] = [];
+    for (const [name, value] of Object.entries(entry.p)) {
+      if (Object.hasOwn(schema, name)) this.store.set(name as keyof S & string, value, 'link');
+      else unknown.push(name);
+    }
+    for (const [attr, text] of Object.entries(entry.a ?? {})) {
+      if (!this.stateAttributes.includes(attr)) unknown.push(attr);
+      else if (text === null) this.removeAttribute(attr);
+      else if (typeof text === 'string') this.setAttribute(attr, text);
+      else unknown.push(attr);
+    }
+    const names = unknown
+      .slice(0, 3)
+      .map((n) => clip(n))
+      .join(', ');
+    this.setMessage(
+      LINK_KEY,
+      unknown.length ? `The link sets ${names}${unknown.length > 3 ? ', …' : ''}, which <${this.localName}> does not have; ignored.` : null,
+    );
   }
 
   /** The page's WebGL context was lost, gave up coming back, or works again (./renderer.ts tells). */
@@ -251,6 +333,7 @@ export abstract class PbrElement<S extends Schema> extends ReactiveElement {
 }
 
 const ATTRIBUTE_KEY = 'attribute:';
+const LINK_KEY = 'link';
 const CONTEXT_KEY = 'context';
 /** What every widget says about the shared WebGL context (null: nothing to say). */
 const CONTEXT_MESSAGES: Readonly<Record<ContextState, string | null>> = {
@@ -281,6 +364,7 @@ export function defineWidget<S extends Schema>(
   ctor: (abstract new () => PbrElement<S>) & { schema: S; tag: string; styles?: CSSResultGroup },
 ): void {
   ctor.tag = tag;
+  registerWidgetTag(tag);
   for (const name of Object.keys(ctor.schema)) {
     if (Object.hasOwn(ctor.prototype, name)) continue;
     Object.defineProperty(ctor.prototype, name, {

@@ -26,7 +26,7 @@ import type { RenderClient } from '../../gl/core/renderer';
 import { spherePixels } from '../../gl/furnace/layout';
 import { FurnaceProgress } from '../../gl/furnace/progressive';
 import { FURNACE_SCHEMA, type FurnaceScalarName, type FurnaceScalars, type FurnaceSchema } from '../../state/furnace';
-import type { ParamChange } from '../../state/schema';
+import { isReaderChange, type ParamChange } from '../../state/schema';
 import { PbrElement, defineWidget } from '../base/element';
 import { schemaControl, type Control } from '../base/controls';
 import { RendererHandle } from '../base/renderer';
@@ -163,7 +163,7 @@ export class PbrFurnace extends PbrElement<FurnaceSchema> implements RenderClien
     } else {
       this.restart();
     }
-    if (source !== 'attribute' && source !== 'property') this.announceCompletion = true;
+    if (isReaderChange(source)) this.announceCompletion = true;
   }
 
   // ---- state -> views ---------------------------------------------------------------------
