@@ -1,4 +1,5 @@
-import { defineConfig } from 'vite';
+import { defineConfig, type Plugin } from 'vite';
+import { VitePWA } from 'vite-plugin-pwa';
 import { lessonsPlugin } from './src/site/plugin.ts';
 
 /**
@@ -13,11 +14,83 @@ function runPort(): string | undefined {
 }
 const port = runPort();
 
+/**
+ * What the service worker precaches (dist/ relative): every page, script, stylesheet and data
+ * file the site can ask for, so a lesson reloads with no network after one visit. The
+ * environments are JS chunks (`*.exr-<hash>.js`, imported by the worker), so `js` covers them;
+ * `exr`, `hdr` and `wasm` are listed for any environment or decoder shipped as a file. KaTeX's
+ * fonts: only woff2, the format every browser with service workers loads first; its woff and ttf
+ * fallbacks (1.2 MB) stay on the server. tests/e2e/offline.spec.ts holds the precache list equal
+ * to these files of dist/.
+ */
+const PRECACHE_GLOBS = ['**/*.{html,js,css,json,woff2,svg,png,webp,exr,hdr,wasm}'];
+/** Above Workbox's 2 MiB default (files over it are skipped with only a warning): the shared widgets chunk is 1 MB now. */
+const PRECACHE_MAX_BYTES = 8 * 1024 * 1024;
+
+/** The service worker (dist/sw.js), registered by src/site/offline.ts in the built site only. */
+function offlinePlugin(): Plugin[] {
+  return VitePWA({
+    // Registered by src/site/offline.ts (relative to the module, so any sub-path works), and no web
+    // app manifest: the point is offline reading, not an installable app.
+    injectRegister: false,
+    manifest: false,
+    registerType: 'autoUpdate',
+    showMaximumFileSizeToCacheInBytesWarning: true,
+    workbox: {
+      globPatterns: PRECACHE_GLOBS,
+      maximumFileSizeToCacheInBytes: PRECACHE_MAX_BYTES,
+      // Updating: each build writes a new sw.js (its precache list carries every file's revision);
+      // the browser compares it on the next visit, installs it, and skipWaiting + clientsClaim make it
+      // take over at once; the new precache replaces the old one (entries no longer listed are
+      // deleted at activation, older Workbox caches by cleanupOutdatedCaches). The open page is
+      // not reloaded: the next page load shows the new build.
+      skipWaiting: true,
+      clientsClaim: true,
+      cleanupOutdatedCaches: true,
+      // A multi-page site: an unknown URL is a 404 from the server, not the index page.
+      navigateFallback: null,
+      // `?projector` and other switches in a page's query still find the precached page.
+      ignoreURLParametersMatching: [/.*/],
+    },
+  });
+}
+
+/**
+ * A note at the top of dist/ for the teacher who copies the folder: the pages are ES modules and
+ * a service worker, which browsers refuse from file://, so it must be served (any static server).
+ */
+function openingNote(): Plugin {
+  return {
+    name: 'pbr-offline-note',
+    apply: 'build',
+    generateBundle() {
+      this.emitFile({
+        type: 'asset',
+        fileName: 'HOW-TO-OPEN.txt',
+        source: [
+          'PBR Lab, the whole site in one folder.',
+          '',
+          'Copy this folder anywhere (a USB stick, a course server, an LMS that serves files) and open',
+          'index.html through a web server, at any path. Double-clicking index.html (file://) does not',
+          'work: browsers do not run module scripts or service workers from files. Any static server will do:',
+          '',
+          '  python3 -m http.server 8000        (then open http://localhost:8000/)',
+          '  npx serve .',
+          '',
+          'After one visit the browser keeps every lesson, the widgets and the environment maps,',
+          'and the site works without a network.',
+          '',
+        ].join('\n'),
+      });
+    },
+  };
+}
+
 // lessons/*.md -> /lessons/<slug>.html in dev and build (src/site/plugin.ts).
 export default defineConfig(({ command }) => ({
   // Built pages reference their assets relatively (../assets/...), so the site works from any path.
   base: command === 'build' ? './' : '/',
-  plugins: [lessonsPlugin()],
+  plugins: [lessonsPlugin(), ...offlinePlugin(), openingNote()],
   // Lit's production build in dev too: its development build warns in the console ("Lit is in
   // dev mode"), and every widget's console output is part of what the tests check.
   resolve: { conditions: ['module', 'browser', 'production'] },
