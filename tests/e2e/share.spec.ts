@@ -160,3 +160,17 @@ test('the Share dialog from the keyboard: a QR code, snippets, Escape closes it 
   }, snippet);
   expect(same).toBe(true);
 });
+
+test('Full screen shows the widget alone, with its controls, and the button brings it back', async ({ page }) => {
+  await page.goto(TWO);
+  const a = page.locator('#a');
+  const button = a.locator('.tools .fullscreen');
+  await button.click();
+  await expect.poll(() => page.evaluate(() => document.fullscreenElement?.id)).toBe('a');
+  await expect(button).toHaveText('Exit full screen');
+  await expect(button).toHaveAttribute('aria-pressed', 'true');
+  await expect(a.locator('.controls')).toBeVisible();
+  await button.click();
+  await expect.poll(() => page.evaluate(() => document.fullscreenElement)).toBeNull();
+  await expect(button).toHaveText('Full screen');
+});

@@ -71,6 +71,8 @@ export interface RenderClient {
 export interface ClientHandle {
   /** Mark the client dirty: it is drawn in the next frame if it is in view. */
   invalidate(): void;
+  /** Draw the client once at width x height device pixels into a new canvas (an export); null while the context is lost. */
+  snapshot(width: number, height: number): HTMLCanvasElement | null;
   /** Stop observing and forget the client. */
   dispose(): void;
 }
@@ -190,6 +192,7 @@ export class PageRenderer {
     this.resize.observe(client.canvas);
     return {
       invalidate: () => this.invalidate(state),
+      snapshot: (width, height) => this.snapshot(state, width, height),
       dispose: () => this.unregister(state),
     };
   }
@@ -316,6 +319,31 @@ export class PageRenderer {
     }
     this.schedule(); // what the budget left for later
     this.checkIdle();
+  }
+
+  /**
+   * One draw of the client at another size, copied out (a PNG export at twice the resolution):
+   * the same draw call a frame makes, so the picture is the widget's own. The client is then
+   * drawn again at its own size, since its draw may have sized its targets to this one.
+   */
+  private snapshot(state: ClientState, width: number, height: number): HTMLCanvasElement | null {
+    if (this.contextLost) return null;
+    const s = Math.min(1, MAX_BACKING_PX / Math.max(width, height, 1));
+    const w = Math.max(1, Math.round(width * s));
+    const h = Math.max(1, Math.round(height * s));
+    const renderer = this.renderer;
+    const canvas = this.glCanvas!;
+    if (canvas.width < w || canvas.height < h) renderer.setSize(Math.max(canvas.width, w), Math.max(canvas.height, h), false);
+    renderer.setViewport(0, 0, w, h);
+    renderer.setScissor(0, 0, w, h);
+    renderer.setScissorTest(true);
+    state.client.draw(renderer, w, h);
+    const out = document.createElement('canvas');
+    out.width = w;
+    out.height = h;
+    out.getContext('2d')?.drawImage(canvas, 0, canvas.height - h, w, h, 0, 0, w, h);
+    this.invalidate(state);
+    return out;
   }
 
   private drawClient(state: ClientState): void {

@@ -1,6 +1,6 @@
-/** Offer `text` as a file download (a Blob URL on a temporary link). */
-export function downloadText(filename: string, text: string, type = 'text/csv'): void {
-  const url = URL.createObjectURL(new Blob([text], { type }));
+/** Offer `blob` as a file download (a Blob URL on a temporary link). */
+export function downloadBlob(filename: string, blob: Blob): void {
+  const url = URL.createObjectURL(blob);
   const a = document.createElement('a');
   a.href = url;
   a.download = filename;
@@ -9,4 +9,9 @@ export function downloadText(filename: string, text: string, type = 'text/csv'):
   a.click();
   a.remove();
   setTimeout(() => URL.revokeObjectURL(url), 10_000);
+}
+
+/** Offer `text` as a file download. */
+export function downloadText(filename: string, text: string, type = 'text/csv'): void {
+  downloadBlob(filename, new Blob([text], { type }));
 }

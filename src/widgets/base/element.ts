@@ -28,6 +28,7 @@ import { ParamStore as Store, attributeToName, sameValue } from '../../state/sch
 import type { LinkEntry, LinkValue } from '../../state/link';
 import { registerWidgetTag } from './page-state';
 import { createTools } from './share';
+import type { WidgetExports } from './exports';
 import { unknownAttributeMessage, unknownAttributes } from './attributes';
 import { renderMessageBox, type MessageAction } from './messages';
 import { getPageRenderer, type ContextState } from '../../gl/core/renderer';
@@ -196,6 +197,11 @@ export abstract class PbrElement<S extends Schema> extends ReactiveElement {
     if (!Object.hasOwn(this.widgetClass.schema, name)) return false;
     this.store.set(name as keyof S & string, value, source);
     return true;
+  }
+
+  /** What the widget can save (see ./exports.ts); a widget overrides this with what it has. */
+  get exports(): WidgetExports {
+    return {};
   }
 
   /** What the share dialog calls the widget: its label, or its tag. */

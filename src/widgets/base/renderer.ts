@@ -72,6 +72,15 @@ export class RendererHandle implements ReactiveController {
     this.handle?.invalidate();
   }
 
+  /**
+   * The widget's picture drawn once at `scale` device pixels per CSS pixel of its canvas (an
+   * export at 2x, whatever the screen); null when not connected or the context is lost.
+   */
+  snapshot(scale: number): HTMLCanvasElement | null {
+    const canvas = this.client.canvas;
+    return this.handle?.snapshot(Math.round(canvas.clientWidth * scale), Math.round(canvas.clientHeight * scale)) ?? null;
+  }
+
   get connected(): boolean {
     return this.handle !== null;
   }

@@ -9,6 +9,8 @@ import { encode } from 'uqr';
 import type { LinkEntry } from '../../state/link';
 import type { Schema } from '../../state/schema';
 import { escapeHtml } from '../../format';
+import { EXPORT_SCALE, pngBytes, svgText, type WidgetExports } from './exports';
+import { downloadBlob, downloadText } from './download';
 
 /** The links a site page makes for a widget (null: that kind of link is not offered). */
 export interface ShareLinks {
@@ -31,6 +33,8 @@ export interface ToolsHost extends HTMLElement {
   linkEntry(key: string): LinkEntry;
   /** Its label or tag, for the dialog's title and the iframe's title. */
   readonly shareTitle: string;
+  /** What it can save (a PNG, an SVG, a CSV). */
+  readonly exports: WidgetExports;
 }
 
 /** The frame size the <iframe> snippet suggests: the widget's size on this page, plus a margin. */
@@ -47,7 +51,7 @@ export function createTools(host: ToolsHost, schema: Schema): HTMLElement {
   share.setAttribute('aria-haspopup', 'dialog');
   const full = button('Full screen', 'fullscreen');
   full.hidden = !document.fullscreenEnabled;
-  row.append(share, full);
+  row.append(...exportButtons(host, schema), share, full);
   let dialog: HTMLDialogElement | null = null;
   share.addEventListener('click', () => {
     dialog ??= createDialog(row);
@@ -61,6 +65,50 @@ export function createTools(host: ToolsHost, schema: Schema): HTMLElement {
     full.setAttribute('aria-pressed', String(on));
   });
   return row;
+}
+
+/** "Save PNG", "Save SVG", "Save CSV": the ones the widget has. */
+function exportButtons(host: ToolsHost, schema: Schema): HTMLButtonElement[] {
+  const { image, svg, csv } = host.exports;
+  const out: HTMLButtonElement[] = [];
+  const base = host.localName;
+  if (image) {
+    const b = button('Save PNG', 'save-png');
+    b.title = `The picture at ${EXPORT_SCALE}x, with its link in the file`;
+    b.addEventListener('click', () => void savePng(host, schema, image));
+    out.push(b);
+  }
+  if (svg) {
+    const b = button('Save SVG', 'save-svg');
+    b.addEventListener('click', () => {
+      const doc = svg();
+      if (doc) downloadText(`${base}.svg`, svgText(doc), 'image/svg+xml');
+    });
+    out.push(b);
+  }
+  if (csv) {
+    const b = button('Save CSV', 'save-csv');
+    b.addEventListener('click', () => {
+      const table = csv();
+      if (table) downloadText(table.name, table.text);
+    });
+    out.push(b);
+  }
+  return out;
+}
+
+/**
+ * The PNG, with the widget's link in its text chunks (the page link where there is one, else
+ * the element snippet), so a saved picture can always be opened again as it was.
+ */
+async function savePng(host: ToolsHost, schema: Schema, image: NonNullable<WidgetExports['image']>): Promise<void> {
+  const canvas = await image();
+  if (!canvas) return;
+  const link = shareLinks?.pageLink(host) ?? null;
+  const texts: Record<string, string> = { Software: 'PBR Lab', Title: host.shareTitle };
+  texts[link ? 'Source' : 'Comment'] = link ?? elementSnippet(host.localName, host.linkEntry(''), schema);
+  const bytes = await pngBytes(canvas, texts);
+  downloadBlob(`${host.localName}.png`, new Blob([bytes as BlobPart], { type: 'image/png' }));
 }
 
 function toggleFullscreen(host: HTMLElement): void {

@@ -27,6 +27,9 @@ import { EnergyPanel } from './panel';
 import { curveReadouts, headlineHtml, type EnergyReadout, type PanelId } from './readout';
 import { ENERGY_TEMPLATE } from './template';
 import { setHtml } from '../base/html';
+import { combinedSvg, rasterizeSvg, plotSvgs, type WidgetExports } from '../base/exports';
+import { toCsv } from '../../plots/csv';
+import { energyCsv } from './csv';
 
 export type { CursorReadout, EnergyCurveReadout, EnergyReadout } from './readout';
 export { curveName } from './readout';
@@ -90,6 +93,19 @@ export class PbrEnergy extends PbrElement<EnergySchema> {
         await p;
       } while (p !== this.readyPromise || this.scheduled);
     })();
+  }
+
+  /** Both plots (SVG, or a PNG of them at twice the resolution) and their curves' numbers. */
+  override get exports(): WidgetExports {
+    const svg = () => combinedSvg(plotSvgs(this.root.querySelector('.panels')!));
+    return {
+      image: async () => {
+        const doc = svg();
+        return doc ? rasterizeSvg(doc) : null;
+      },
+      svg,
+      csv: () => ({ name: `pbr-energy-roughness${this.store.values.roughness}.csv`, text: toCsv(energyCsv(this.readout)) }),
+    };
   }
 
   get readout(): EnergyReadout {

@@ -31,6 +31,9 @@ import { PbrElement, defineWidget } from '../base/element';
 import { schemaControl, type Control } from '../base/controls';
 import { RendererHandle } from '../base/renderer';
 import { widgetStyles } from '../base/styles';
+import { copyCanvas, type WidgetExports } from '../base/exports';
+import { toCsv } from '../../plots/csv';
+import { furnaceCsv } from './csv';
 import { FurnaceCanvas } from './canvas';
 import { installKeyboard, installPointer, type InteractionTarget } from './interaction';
 import { buildLegend, showLegend } from './legend';
@@ -103,6 +106,17 @@ export class PbrFurnace extends PbrElement<FurnaceSchema> implements RenderClien
   }
 
   /** The numbers shown, from the float targets as last read back. */
+  /**
+   * The spheres as they are now (the ground truth converges over frames, so the picture is
+   * copied, not drawn again at 2x) and the table's numbers.
+   */
+  override get exports(): WidgetExports {
+    return {
+      image: async () => copyCanvas(this.canvas),
+      csv: () => ({ name: 'pbr-furnace.csv', text: toCsv(furnaceCsv(this.readout)) }),
+    };
+  }
+
   get readout(): FurnaceReadout {
     return furnaceReadout(this.store.values, this.progress);
   }

@@ -32,6 +32,9 @@ import type { ParamChange } from '../../state/schema';
 import { PbrElement, defineWidget } from '../base/element';
 import type { Control } from '../base/controls';
 import { widgetStyles } from '../base/styles';
+import { copyCanvas, type WidgetExports } from '../base/exports';
+import { toCsv } from '../../plots/csv';
+import { iblCsv } from './csv';
 import { CompareView } from './compare-view';
 import { EnvironmentView } from './environment-view';
 import { installIrradianceToggle, installLutCursor, installPicking, installSplitLine } from './interaction';
@@ -115,6 +118,17 @@ export class PbrIbl extends PbrElement<IblSchema> {
     installLutCursor(this.lutView.canvas, this.lutView);
     installIrradianceToggle(this.root, this.environmentView.irradianceView, (view) => this.environmentView.showIrradiance(view));
     this.renderAll();
+  }
+
+  /**
+   * The split view as it is now (its ground truth converges over frames: copied, not drawn
+   * again at 2x) and the error table's numbers.
+   */
+  override get exports(): WidgetExports {
+    return {
+      image: async () => copyCanvas(this.views.canvas('split')),
+      csv: () => ({ name: `pbr-ibl-${this.store.values.environment}.csv`, text: toCsv(iblCsv(this.readout)) }),
+    };
   }
 
   get readout(): IblReadout {

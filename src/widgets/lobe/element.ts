@@ -37,6 +37,7 @@ import { LOBE_TEMPLATE } from './template';
 import { Lobe3dView, key3dCss, type Lobe3dState } from './view3d';
 import STYLES from './styles.css?inline';
 import { setHtml } from '../base/html';
+import { combinedSvg, rasterizeSvg, plotSvgs, type WidgetExports } from '../base/exports';
 
 export type { LobeElementReadout } from './readout';
 export type { Lobe3dState } from './view3d';
@@ -111,6 +112,18 @@ export class PbrLobe extends PbrElement<LobeSchema> {
   }
 
   /** The plotted numbers (degrees; values per steradian), computed now if a change is pending. */
+  /** The polar plot (SVG, or a PNG of it at twice the resolution); the CSV has its own button. */
+  override get exports(): WidgetExports {
+    const svg = () => combinedSvg(plotSvgs(this.els.plot));
+    return {
+      image: async () => {
+        const doc = svg();
+        return doc ? rasterizeSvg(doc) : null;
+      },
+      svg,
+    };
+  }
+
   get readout(): LobeElementReadout {
     const plot = this.flush();
     const axis = radialAxis(this.store.values.scale, plot.max, LOBE_FRAME.radius);

@@ -34,6 +34,7 @@ import { PbrElement, defineWidget } from '../base/element';
 import { buildControlPanel, selectControls, type Control } from '../base/controls';
 import { RendererHandle } from '../base/renderer';
 import { widgetStyles } from '../base/styles';
+import { EXPORT_SCALE, type WidgetExports } from '../base/exports';
 import { dragModeControl, installKeyboard, installPointer, wrapDegrees, type DragMode, type InteractionTarget } from './interaction';
 import { PickEvaluator, pickSentence, pickTable, type PickDetail, type PickHit } from './pick';
 import { textAlternative, type MaterialReadout } from './readout';
@@ -82,6 +83,11 @@ export class PbrMaterial extends PbrElement<MaterialSchema> implements RenderCli
     installKeyboard(this.canvas, this);
     this.applyToView();
     this.buildControls();
+  }
+
+  /** The sphere drawn again at EXPORT_SCALE (the draw of a frame, at twice the pixels). */
+  override get exports(): WidgetExports {
+    return { image: async () => this.renderer.snapshot(EXPORT_SCALE) };
   }
 
   get readout(): MaterialReadout {
