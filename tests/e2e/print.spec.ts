@@ -104,4 +104,16 @@ test.describe('print', () => {
     expect(fonts.some((f) => f.startsWith('KaTeX_Main'))).toBe(true);
     expect(fonts.some((f) => f.startsWith('KaTeX_Math'))).toBe(true);
   });
+
+  test('printing draws the widgets the reader never scrolled to', async ({ page }) => {
+    await page.goto(LESSON);
+    await waitIdle(page);
+    const last = page.locator('pbr-material').last();
+    const pictures = () => last.evaluate((el) => window.__pbrRenderer!.stats.perWidget[(el as unknown as { renderId: string }).renderId]?.pictures ?? 0);
+    // Below the fold, so not drawn yet (the check below could not fail otherwise).
+    await expect(last).not.toBeInViewport();
+    expect(await pictures()).toBe(0);
+    await page.evaluate(() => window.dispatchEvent(new Event('beforeprint')));
+    expect(await pictures()).toBeGreaterThan(0);
+  });
 });

@@ -172,6 +172,20 @@ export class PageRenderer {
     });
     this.resize = new ResizeObserver((entries) => this.onResize(entries));
     this.watchDevicePixelRatio();
+    // A printed lesson shows every widget, not only those the reader scrolled to.
+    window.addEventListener('beforeprint', () => this.drawForPrint());
+  }
+
+  /**
+   * Draw every widget that has a size and is waiting to be drawn, in view or not: the print
+   * (which starts after this event, in the same task) then has every picture. A progressive
+   * picture prints as far as it got.
+   */
+  private drawForPrint(): void {
+    if (this.contextLost) return;
+    for (const state of this.states.values()) {
+      if (state.dirty && state.width > 0 && state.height > 0 && !hiddenByStyle(state.client.canvas)) this.drawClient(state);
+    }
   }
 
   /** The shared three.js renderer (created on first use). */
