@@ -5,6 +5,7 @@
  * returns its HTML; the page's own script does the rest.
  */
 import { renderEmbedPage } from './embed-template.ts';
+import { renderReferencePageFromSource } from './reference-template.ts';
 
 export interface SitePage {
   /** Path from the site root, e.g. 'embed.html'. */
@@ -13,4 +14,8 @@ export interface SitePage {
   readonly render: () => string;
 }
 
-export const SITE_PAGES: readonly SitePage[] = [{ path: 'embed.html', render: renderEmbedPage }];
+export const SITE_PAGES: readonly SitePage[] = [
+  { path: 'embed.html', render: renderEmbedPage },
+  // Every widget's attributes, properties, events and read-out, from the schemas and the manifest's analysis.
+  { path: 'reference.html', render: () => renderReferencePageFromSource() },
+];
