@@ -59,7 +59,9 @@ export function createTools(host: ToolsHost, schema: Schema): HTMLElement {
     dialog.showModal();
   });
   full.addEventListener('click', () => toggleFullscreen(host));
-  document.addEventListener('fullscreenchange', () => {
+  // On the host, not the document: the event is fired at the element entering or leaving full
+  // screen, and a document listener per widget would keep every removed widget alive.
+  host.addEventListener('fullscreenchange', () => {
     const on = document.fullscreenElement === host;
     full.textContent = on ? 'Exit full screen' : 'Full screen';
     full.setAttribute('aria-pressed', String(on));
