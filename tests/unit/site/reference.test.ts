@@ -79,7 +79,8 @@ describe('custom-elements.json', () => {
   it('types the events: change on every widget, pbr-pick on <pbr-material>', () => {
     for (const d of elements) expect(d.events?.find((e) => e.name === 'change')?.type.text, d.tagName).toBe('CustomEvent<ChangeDetail>');
     expect(byTag.get('pbr-material')?.events?.find((e) => e.name === 'pbr-pick')).toMatchObject({ type: { text: 'CustomEvent<PickDetail>' } });
-    for (const d of elements) for (const e of d.events ?? []) expect(e.description, `${d.tagName} ${e.name}`).not.toBe('');
+    // A new event needs words: a `@fires name - what it means` tag on its class, or an entry in EVENT_DESCRIPTIONS.
+    for (const d of elements) for (const e of d.events ?? []) expect(e.description, `<${d.tagName}> fires ${e.name} undescribed`).not.toBe('');
   });
 
   it("names each widget's read-out type, and the bundle exports it", () => {
