@@ -1,4 +1,5 @@
 /** Entry of the index page: page chrome and the widgets (the live sphere at the top). */
+import './projector';
 import './page.css';
 import './print.css';
 import './offline';

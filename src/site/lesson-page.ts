@@ -1,4 +1,5 @@
 /** Entry of every lesson page: page chrome and KaTeX styles, the widgets, equation links. */
+import './projector';
 import 'katex/dist/katex.min.css';
 import './page.css';
 import './print.css';

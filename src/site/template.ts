@@ -21,6 +21,9 @@ export interface LessonPage {
   next: NavLink | null;
 }
 
+/** The header's projector-mode switch (wired by src/site/projector.ts; also in index.html). */
+export const PROJECTOR_TOGGLE = '<button type="button" class="projector-toggle" aria-pressed="false">Projector mode</button>';
+
 /** A lesson's page, relative to the site root (the index page). */
 export function lessonUrl(slug: string): string {
   return `lessons/${slug}.html`;
@@ -54,6 +57,7 @@ export function renderLessonPage(p: LessonPage): string {
 <header class="site-header">
 <a class="site-name" href="../index.html">PBR Lab</a>
 <span class="site-where">${where}</span>
+${PROJECTOR_TOGGLE}
 </header>
 <main id="main">
 <article class="lesson">
