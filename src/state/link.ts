@@ -4,9 +4,10 @@
  *
  * Format, version 1: `1.` then base64url (RFC 4648 §5, no padding) of raw DEFLATE (RFC 1951,
  * fflate) of UTF-8 JSON `{ "w": [entry...], "f": key? }`, one entry per widget:
- * `{ "t": tag, "k": key, "p": { param: value }, "a": { attribute: text } }`, where `p` holds the
- * widget's schema parameters (only those a link needs: see PbrElement.linkEntry) and `a` its
- * other attributes (compact, label, controls, the lobe's compare...). `f` is the key of the
+ * `{ "t": tag, "k": key, "p": { param: value }, "a": { attribute: text }, "x": { name: value } }`,
+ * where `p` holds the widget's schema parameters (only those a link needs: see
+ * PbrElement.linkEntry), `a` its other attributes (compact, label, controls, the lobe's
+ * compare...) and `x` what is neither (the lobe's 3D camera). `f` is the key of the
  * widget the link was shared from, which the page scrolls to.
  *
  * Decoding checks the envelope only (length, version, base64url, inflated size, JSON shape);
@@ -47,6 +48,8 @@ export interface LinkEntry {
    * page's markup had and the reader removed (a lobe's follow-pick switched off).
    */
   readonly a?: Readonly<Record<string, string | null>>;
+  /** State that is neither (the lobe's 3D camera), by name; each widget checks its own. */
+  readonly x?: Readonly<Record<string, unknown>>;
 }
 
 export interface LinkState {
@@ -116,8 +119,14 @@ function readState(raw: unknown): LinkState | null {
   const entries: LinkEntry[] = [];
   for (const e of raw.w) {
     if (!isRecord(e) || typeof e.t !== 'string' || typeof e.k !== 'string' || !isRecord(e.p)) return null;
-    if (e.a !== undefined && !isRecord(e.a)) return null;
-    entries.push({ t: e.t, k: e.k, p: e.p as Record<string, LinkValue>, ...(e.a ? { a: e.a as Record<string, string | null> } : {}) });
+    if ((e.a !== undefined && !isRecord(e.a)) || (e.x !== undefined && !isRecord(e.x))) return null;
+    entries.push({
+      t: e.t,
+      k: e.k,
+      p: e.p as Record<string, LinkValue>,
+      ...(e.a ? { a: e.a as Record<string, string | null> } : {}),
+      ...(e.x ? { x: e.x } : {}),
+    });
   }
   return raw.f === undefined ? { w: entries } : { w: entries, f: raw.f };
 }

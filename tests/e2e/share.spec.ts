@@ -51,6 +51,15 @@ test('a shared link opens every widget of the page as it was, every parameter at
     document.querySelector('pbr-lobe')!.setAttribute('compare', 'geometry:smith-height-correlated');
     document.querySelector('pbr-lobe')!.removeAttribute('follow-pick');
   }, wanted);
+  // State that is neither: the lobe's 3D camera, turned from the keyboard.
+  await page.locator('#lobe').evaluate((el) => el.setAttribute('view', 'both'));
+  const orbit = page.locator('#lobe').locator('.view3d canvas');
+  await orbit.focus();
+  await page.keyboard.press('ArrowLeft');
+  await page.keyboard.press('ArrowUp');
+  const camera = () => page.locator('#lobe').evaluate((el) => (el as unknown as { view3dState: { camera: unknown } }).view3dState.camera);
+  const turned = await camera();
+  expect(turned).not.toEqual({ azimuth: -30, elevation: 25 });
   const before = await pageValues(page);
   // Each value really took (a schema that clamped or refused one would make this test vacuous).
   for (const [i, tag] of TAGS.entries()) expect(before[`${tag}:${i}`], tag).toEqual(wanted[tag]);
@@ -64,6 +73,8 @@ test('a shared link opens every widget of the page as it was, every parameter at
   expect(await pageValues(fresh)).toEqual(before);
   const lobe = fresh.locator('#lobe');
   await expect(lobe).toHaveAttribute('compare', 'geometry:smith-height-correlated');
+  await expect(lobe).toHaveAttribute('view', 'both');
+  expect(await lobe.evaluate((el) => (el as unknown as { view3dState: { camera: unknown } }).view3dState.camera)).toEqual(turned);
   expect(await lobe.evaluate((el) => el.hasAttribute('follow-pick'))).toBe(false);
   // It scrolled to the widget it was shared from.
   await expect(lobe).toBeInViewport();

@@ -28,6 +28,9 @@ function toThree(d: Vec3): THREE.Vector3 {
   return new THREE.Vector3(d[0], d[2], -d[1]);
 }
 
+/** The camera when nothing turned it: azimuth and elevation, degrees. */
+export const DEFAULT_CAMERA: readonly [number, number] = [-30, 25];
+
 export class Lobe3dScene {
   readonly scene = new THREE.Scene();
   readonly camera = new THREE.PerspectiveCamera(LOBE_FOV_DEG, 1, 0.1, 50);
@@ -55,7 +58,7 @@ export class Lobe3dScene {
       return a;
     };
     this.arrows = { normal: make(ARROW_COLOURS.normal), view: make(ARROW_COLOURS.view), mirror: make(ARROW_COLOURS.mirror) };
-    this.setCamera(-30, 25);
+    this.setCamera(...DEFAULT_CAMERA);
   }
 
   /** Upload a new lobe surface and point the arrows. */

@@ -236,7 +236,18 @@ export abstract class PbrElement<S extends Schema> extends ReactiveElement {
       if (text !== null) a[attr] = text;
       else if (markup.has(attr)) a[attr] = null;
     }
-    return Object.keys(a).length ? { t: ctor.tag, k: key, p, a } : { t: ctor.tag, k: key, p };
+    const x = this.linkExtras();
+    return { t: ctor.tag, k: key, p, ...(Object.keys(a).length ? { a } : {}), ...(x && Object.keys(x).length ? { x } : {}) };
+  }
+
+  /** State that is neither a parameter nor an attribute (the lobe's 3D camera), for a link; null for none. */
+  protected linkExtras(): Record<string, LinkValue> | null {
+    return null;
+  }
+
+  /** Apply a link's extras (see linkExtras); returns the names this widget does not know or cannot take. */
+  protected applyLinkExtras(extras: Readonly<Record<string, unknown>>): string[] {
+    return Object.keys(extras);
   }
 
   /**
@@ -257,6 +268,7 @@ export abstract class PbrElement<S extends Schema> extends ReactiveElement {
       else if (typeof text === 'string') this.setAttribute(attr, text);
       else unknown.push(attr);
     }
+    if (entry.x) unknown.push(...this.applyLinkExtras(entry.x));
     const names = unknown
       .slice(0, 3)
       .map((n) => clip(n))

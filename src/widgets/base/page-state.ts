@@ -50,7 +50,7 @@ export function widgetKey(el: HTMLElement, widgets: readonly HTMLElement[] = pag
 export function pageState(focus?: HTMLElement): LinkState {
   const widgets = pageWidgets();
   const entries = widgets.map((w) => w.linkEntry(widgetKey(w, widgets)));
-  const w = entries.filter((e) => Object.keys(e.p).length > 0 || (e.a && Object.keys(e.a).length > 0));
+  const w = entries.filter((e) => Object.keys(e.p).length > 0 || e.a !== undefined || e.x !== undefined);
   return focus ? { w, f: widgetKey(focus, widgets) } : { w };
 }
 

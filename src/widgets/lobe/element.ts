@@ -38,6 +38,8 @@ import { Lobe3dView, key3dCss, type Lobe3dState } from './view3d';
 import STYLES from './styles.css?inline';
 import { setHtml } from '../base/html';
 import { combinedSvg, rasterizeSvg, plotSvgs, type WidgetExports } from '../base/exports';
+import { DEFAULT_CAMERA } from '../../gl/lobe3d/scene';
+import type { LinkValue } from '../../state/link';
 
 export type { LobeElementReadout } from './readout';
 export type { Lobe3dState } from './view3d';
@@ -167,6 +169,7 @@ export class PbrLobe extends PbrElement<LobeSchema> {
     return this.view3d.state();
   }
 
+  /** Follow the picks of a <pbr-material> on the page (the attribute may name one by id). */
   get followPick(): boolean {
     return this.hasAttribute('follow-pick');
   }
@@ -179,6 +182,27 @@ export class PbrLobe extends PbrElement<LobeSchema> {
     if (attr === 'compare') this.setCompare(value);
     else if (attr === 'view') this.applyViewMode(value);
     // follow-pick is read when a pick arrives
+  }
+
+  /** Lobe3dOwner: the 3D camera turned; the change event names it `camera` ([azimuth, elevation], degrees). */
+  cameraChanged(camera: readonly [number, number], source: ChangeSource): void {
+    this.fireChange('camera', [...camera], source);
+  }
+
+  /** The 3D camera, in a link when it was turned. */
+  protected override linkExtras(): Record<string, LinkValue> | null {
+    const camera = this.view3d.camera;
+    return camera[0] === DEFAULT_CAMERA[0] && camera[1] === DEFAULT_CAMERA[1] ? null : { camera };
+  }
+
+  protected override applyLinkExtras(extras: Readonly<Record<string, unknown>>): string[] {
+    const bad: string[] = [];
+    for (const [name, value] of Object.entries(extras)) {
+      const ok = name === 'camera' && Array.isArray(value) && value.length === 2 && value.every((v) => typeof v === 'number' && Number.isFinite(v));
+      if (ok) this.view3d.setCamera(value[0] as number, value[1] as number, 'link');
+      else bad.push(name);
+    }
+    return bad;
   }
 
   protected paramChanged({ name }: ParamChange): void {

@@ -23,7 +23,7 @@ export const ORBIT_DRAG_DEG_PER_PX = 0.5;
 
 /** What the 3D view's pointer and keys turn: the camera, by degrees of azimuth and elevation. */
 export interface OrbitTarget {
-  orbit(dAzimuth: number, dElevation: number): void;
+  orbit(dAzimuth: number, dElevation: number, source: ChangeSource): void;
 }
 
 /**
@@ -104,7 +104,7 @@ export function installOrbitPointer(canvas: HTMLCanvasElement, target: OrbitTarg
     drag.x = e.clientX;
     drag.y = e.clientY;
     // Dragging right turns the lobe right (the camera moves left); dragging down looks from higher up.
-    target.orbit(-dx * ORBIT_DRAG_DEG_PER_PX, dy * ORBIT_DRAG_DEG_PER_PX);
+    target.orbit(-dx * ORBIT_DRAG_DEG_PER_PX, dy * ORBIT_DRAG_DEG_PER_PX, 'pointer');
   });
   const end = (e: PointerEvent) => {
     if (drag && e.pointerId === drag.id) drag = null;
@@ -126,6 +126,6 @@ export function installOrbitKeys(canvas: HTMLCanvasElement, target: OrbitTarget)
     const m = moves[e.key];
     if (!m) return;
     e.preventDefault();
-    target.orbit(m[0], m[1]);
+    target.orbit(m[0], m[1], 'keyboard');
   });
 }

@@ -8,10 +8,11 @@
  * RendererHandle, which follows the element's connection; like RendererHandle, it tells its
  * element about the shared context while registered (the lost-context message and its retry).
  */
+import type { ChangeSource } from '../../state/schema';
 import type { WebGLRenderer } from 'three';
 import { getPageRenderer, type ClientHandle, type ContextState, type RenderClient } from '../../gl/core/renderer';
 import { RELEASE_DELAY_MS } from '../base/renderer';
-import { ARROW_COLOURS, Lobe3dScene, SURFACE_COLOR_MAP } from '../../gl/lobe3d/scene';
+import { ARROW_COLOURS, DEFAULT_CAMERA, Lobe3dScene, SURFACE_COLOR_MAP } from '../../gl/lobe3d/scene';
 import { colorMapCss } from '../../color/colorMaps';
 import { buildLobeMesh, signedIncidenceAngle, type LobeMesh } from '../../plots/lobe3d';
 import { RAD_TO_DEG, type LobePlot } from '../../plots/lobe-plot';
@@ -38,6 +39,8 @@ export interface Lobe3dState {
 export interface Lobe3dOwner {
   readonly renderId: string;
   contextStateChanged(state: ContextState): void;
+  /** The reader (or a state link) turned the camera. */
+  cameraChanged(camera: readonly [number, number], source: ChangeSource): void;
 }
 
 /** Wrap an angle in degrees into [-180, 180). */
@@ -54,8 +57,8 @@ export class Lobe3dView implements LobeView, RenderClient, OrbitTarget {
   private mesh: LobeMesh | null = null;
   private key = '';
   private last: { plot: LobePlot; state: LobeViewState } | null = null;
-  private azimuth = -30;
-  private elevation = 25;
+  private azimuth = DEFAULT_CAMERA[0];
+  private elevation = DEFAULT_CAMERA[1];
   private rebuilds = 0;
   private releaseTimer: ReturnType<typeof setTimeout> | undefined;
   private unlistenContext: (() => void) | null = null;
@@ -148,8 +151,18 @@ export class Lobe3dView implements LobeView, RenderClient, OrbitTarget {
     };
   }
 
+  /** The camera: azimuth and elevation, degrees. */
+  get camera(): [number, number] {
+    return [this.azimuth, this.elevation];
+  }
+
+  /** Put the camera at an azimuth and elevation (wrapped and clamped as an orbit is). */
+  setCamera(azimuth: number, elevation: number, source: ChangeSource): void {
+    this.orbit(azimuth - this.azimuth, elevation - this.elevation, source);
+  }
+
   /** OrbitTarget: turn the camera (azimuth wraps, elevation stays in its range). */
-  orbit(dAzimuth: number, dElevation: number): void {
+  orbit(dAzimuth: number, dElevation: number, source: ChangeSource): void {
     const [lo, hi] = ORBIT_ELEVATION_RANGE;
     const az = wrapAzimuth(this.azimuth + dAzimuth);
     const el = Math.min(hi, Math.max(lo, this.elevation + dElevation));
@@ -159,6 +172,7 @@ export class Lobe3dView implements LobeView, RenderClient, OrbitTarget {
     this.scene.setCamera(az, el);
     this.describe();
     this.handle?.invalidate();
+    this.owner.cameraChanged([az, el], source);
   }
 
   private describe(): void {
