@@ -43,7 +43,22 @@ const FRAME_BUDGET_MS = 30;
 export const CONTEXT_RESTORE_WAIT_MS = 3000;
 
 /** The shared context as the widgets tell their reader: working, lost (restoring), or not coming back. */
-export type ContextState = 'ok' | 'lost' | 'gone';
+/**
+ * The shared context: working, lost (and waiting to come back), given up on after a loss, or
+ * never had: the browser offers no WebGL2 (switched off, blocklisted, or no GPU path at all).
+ */
+export type ContextState = 'ok' | 'lost' | 'gone' | 'unavailable';
+
+/** The shared context's attributes (what three.js would ask for with antialias on, no alpha). */
+const CONTEXT_ATTRIBUTES: WebGLContextAttributes = {
+  alpha: false,
+  antialias: true,
+  depth: true,
+  stencil: false,
+  premultipliedAlpha: true,
+  preserveDrawingBuffer: false,
+  powerPreference: 'high-performance',
+};
 
 /** How often a dirty widget hidden by its style (visibility, opacity) is looked at again. */
 const HIDDEN_RECHECK_MS = 250;
@@ -152,6 +167,8 @@ export class PageRenderer {
   private gl: THREE.WebGLRenderer | null = null;
   private glCanvas: HTMLCanvasElement | null = null;
   private contextLost = false;
+  /** The browser gave no WebGL2 context: nothing is drawn, and every widget says why. */
+  private unavailable = false;
   private readonly states = new Map<RenderClient, ClientState>();
   private readonly byCanvas = new Map<Element, ClientState>();
   private frameRequest = 0;
@@ -182,7 +199,7 @@ export class PageRenderer {
    * picture prints as far as it got.
    */
   private drawForPrint(): void {
-    if (this.contextLost) return;
+    if (this.contextLost || !this.ensureRenderer()) return;
     for (const state of this.states.values()) {
       if (state.dirty && state.width > 0 && state.height > 0 && !hiddenByStyle(state.client.canvas)) this.drawClient(state);
     }
@@ -309,7 +326,7 @@ export class PageRenderer {
 
   private frame(): void {
     this.frameRequest = 0;
-    if (this.contextLost) return;
+    if (this.contextLost || !this.ensureRenderer()) return;
     const start = performance.now();
     let drew = false;
     // Take turns: a frame cut short by the budget goes on, next frame, from the widget it reached.
@@ -341,7 +358,7 @@ export class PageRenderer {
    * drawn again at its own size, since its draw may have sized its targets to this one.
    */
   private snapshot(state: ClientState, width: number, height: number): HTMLCanvasElement | null {
-    if (this.contextLost) return null;
+    if (this.contextLost || !this.ensureRenderer()) return null;
     const s = Math.min(1, MAX_BACKING_PX / Math.max(width, height, 1));
     const w = Math.max(1, Math.round(width * s));
     const h = Math.max(1, Math.round(height * s));
@@ -445,7 +462,7 @@ export class PageRenderer {
     if (!this.idleWaiters.length) return;
     const states = [...this.states.values()];
     const settled = states.every((s) => s.visible !== undefined && !isDrawable(s));
-    const busy = this.frameRequest !== 0 || (!settled && !this.contextLost);
+    const busy = this.frameRequest !== 0 || (!settled && !this.contextLost && !this.unavailable);
     if (busy) return;
     const waiters = this.idleWaiters;
     this.idleWaiters = [];
@@ -467,17 +484,34 @@ export class PageRenderer {
     for (const l of this.contextListeners) l(state);
   }
 
+  /**
+   * Whether there is a renderer to draw with: the first call makes it; without WebGL2 the page
+   * is told once ('unavailable') and every later call says no at once.
+   */
+  private ensureRenderer(): boolean {
+    if (this.unavailable) return false;
+    if (this.gl) return true;
+    try {
+      this.createRenderer();
+      return true;
+    } catch (e) {
+      this.unavailable = true;
+      console.warn(`[pbr] No WebGL2 here (${e instanceof Error ? e.message : String(e)}); the widgets' pictures are off, their numbers and plots still work.`);
+      this.setContextState('unavailable');
+      this.checkIdle();
+      return false;
+    }
+  }
+
   private createRenderer(): THREE.WebGLRenderer {
     const canvas = document.createElement('canvas');
     canvas.width = 1;
     canvas.height = 1;
-    const renderer = new THREE.WebGLRenderer({
-      canvas,
-      antialias: true,
-      alpha: false,
-      preserveDrawingBuffer: false,
-      powerPreference: 'high-performance',
-    });
+    // Asked for here, not by three.js: without WebGL2 three.js logs an error and throws, and a
+    // page without WebGL is a case to handle (a message on each widget), not an error.
+    const context = canvas.getContext('webgl2', CONTEXT_ATTRIBUTES);
+    if (!context) throw new Error('the browser gave no WebGL2 context');
+    const renderer = new THREE.WebGLRenderer({ canvas, context });
     renderer.setPixelRatio(1); // sizes below are device pixels already
     renderer.info.autoReset = false;
     renderer.autoClear = true;

@@ -358,6 +358,7 @@ const CONTEXT_MESSAGES: Readonly<Record<ContextState, string | null>> = {
   ok: null,
   lost: 'The graphics context was lost; restoring…',
   gone: 'The graphics context was lost and has not come back.',
+  unavailable: 'This picture needs WebGL2, which this browser has switched off or does not offer; the numbers and plots still work.',
 };
 
 const templates = new WeakMap<object, HTMLTemplateElement>();
