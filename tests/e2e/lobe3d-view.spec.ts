@@ -110,7 +110,11 @@ test('one WebGL context with a <pbr-material>; zero draws idle; redraws only for
   s = await stats(page);
   expect(s.drawCalls).toBe(before);
 
-  // Roughness: one redraw of the 3D view, a rebuilt mesh, a different picture.
+  // Roughness: one redraw of the 3D view, a rebuilt mesh, a different picture. (The sphere above
+  // it, with its panel and tools row, can push the 3D view below the fold: bring it into view,
+  // where a change is drawn.)
+  await page.locator('#lobe .view3d canvas').scrollIntoViewIfNeeded();
+  await waitIdle(page);
   const f0 = await frames3d(page);
   const r0 = (await state3d(page)).rebuilds;
   const h0 = (await canvasPixels(page, '#lobe')).hash;
