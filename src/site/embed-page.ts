@@ -26,7 +26,7 @@ interface EmbedParams {
   readonly origins: readonly string[] | null;
 }
 
-export function readEmbedParams(hash: string): EmbedParams {
+function readEmbedParams(hash: string): EmbedParams {
   const q = new URLSearchParams(hash.replace(/^#/, ''));
   const origins = q.get('origin');
   return {
