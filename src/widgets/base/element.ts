@@ -17,7 +17,7 @@
  * - `renderId`, the key of the widget in the page renderer's stats, and the renderer handle of a
  *   widget that draws with the page's one WebGL context (./renderer.ts);
  * - its part of a state link (`linkEntry`, `applyLinkEntry`; src/state/link.ts) and the tools
- *   row under it: Share… and Full screen (./share.ts).
+ *   row under it: Save (./exports.ts), Share… and Full screen (./share.ts).
  *
  * Shadow DOM is made in the constructor (the widgets' views need their elements before the
  * element is connected); the styles are adopted stylesheets (Lit's `static styles`).
