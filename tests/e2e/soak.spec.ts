@@ -121,7 +121,10 @@ async function clear(page: Page): Promise<void> {
 }
 
 test(`mount and unmount every widget ${CYCLES} times: GL objects, renderer bookkeeping, the shared canvas and the heap come back`, async ({ page }) => {
-  test.setTimeout(60_000 + CYCLES * 30_000);
+  // A cycle waits for <pbr-ibl> to converge, whose precomputation runs in frame-sized steps at
+  // the machine's pace: 90 s a cycle leaves room for a slow day (on 2026-12-17 the 6 cycles took
+  // 6.5 min, and 30 s a cycle was exceeded by the same commit that passed the day before).
+  test.setTimeout(60_000 + (CYCLES + 2) * 90_000);
   const log = captureConsole(page);
   await countGlObjects(page);
   // Tall enough that every widget is in view (out of view, a widget does not draw).
