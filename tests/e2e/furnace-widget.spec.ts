@@ -52,7 +52,9 @@ function albedoAt(NdotV: number[], roughness: number, model: Model): number[] {
 
 test.describe('white metal', () => {
   test('with compensation: ground truth and fast path read 1.000 +/- 0.005 at every pixel, roughness 0.05 to 1', async ({ page }) => {
-    test.setTimeout(120_000);
+    // 1024 samples a pixel on SwiftShader: 58 s in one clean run on 2026-12-17 and over 120 s in
+    // the next, on the same machine and code. The limit only has to catch a hang.
+    test.setTimeout(300_000);
     const r = await open(page, 'samples=1024&multi-scatter');
     expect(r.converged).toBe(true);
     expect(r.samples).toBe(1024);
