@@ -13,6 +13,7 @@
 import { execFileSync } from 'node:child_process';
 import path from 'node:path';
 import type { Attribute, Event } from 'custom-elements-manifest/schema';
+import { pageHead } from './template.ts';
 import { escapeHtml } from '../format.ts';
 import type { ParamSpec } from '../state/schema.ts';
 import type { MemberDoc, WidgetDoc } from './reference-manifest.ts';
@@ -113,17 +114,12 @@ function renderWidget({ declaration: d, schema }: WidgetDoc): string {
 /** The page for `widgets` (from analyzeWidgets). */
 export function renderReferencePage(widgets: readonly WidgetDoc[]): string {
   const toc = widgets.map((w) => `<li><a href="#${escapeHtml(w.declaration.tagName ?? '')}">${code(`<${w.declaration.tagName}>`)}</a></li>`).join('\n');
-  return `<!doctype html>
-<html lang="en">
-<head>
-<meta charset="utf-8">
-<meta name="viewport" content="width=device-width, initial-scale=1">
-<link rel="icon" href="data:,">
-<title>Widget reference · PBR Lab</title>
-<meta name="description" content="Every attribute, property, event and read-out of the PBR Lab widgets, generated from their schemas.">
-<script type="module" src="/src/site/reference-page.ts"></script>
-</head>
-<body class="reference-page">
+  return `${pageHead({
+    title: 'Widget reference · PBR Lab',
+    description: 'Every attribute, property, event and read-out of the PBR Lab widgets, generated from their schemas.',
+    script: '/src/site/reference-page.ts',
+    bodyClass: 'reference-page',
+  })}
 <a class="skip-link" href="#main">Skip to the reference</a>
 <header class="site-header">
 <a class="site-name" href="index.html">PBR Lab</a>

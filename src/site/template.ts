@@ -40,19 +40,27 @@ function navLink(kind: 'prev' | 'next', link: NavLink | null): string {
   );
 }
 
-export function renderLessonPage(p: LessonPage): string {
-  const where = p.position ? `Lesson ${p.position.index} of ${p.position.count}` : 'Draft (not listed)';
+/**
+ * The <head> every generated page shares, opening <body>: its title (" · PBR Lab" added),
+ * description, module script and body class, escaped here.
+ */
+export function pageHead(p: { title: string; description: string; script: string; bodyClass: string }): string {
   return `<!doctype html>
 <html lang="en">
 <head>
 <meta charset="utf-8">
 <meta name="viewport" content="width=device-width, initial-scale=1">
 <link rel="icon" href="data:,">
-<title>${escapeHtml(p.title)} · PBR Lab</title>
-<meta name="description" content="${escapeHtml(p.summary)}">
-<script type="module" src="/src/site/lesson-page.ts"></script>
+<title>${escapeHtml(p.title)}</title>
+<meta name="description" content="${escapeHtml(p.description)}">
+<script type="module" src="${escapeHtml(p.script)}"></script>
 </head>
-<body class="lesson-page">
+<body class="${escapeHtml(p.bodyClass)}">`;
+}
+
+export function renderLessonPage(p: LessonPage): string {
+  const where = p.position ? `Lesson ${p.position.index} of ${p.position.count}` : 'Draft (not listed)';
+  return `${pageHead({ title: `${p.title} · PBR Lab`, description: p.summary, script: '/src/site/lesson-page.ts', bodyClass: 'lesson-page' })}
 <a class="skip-link" href="#main">Skip to the lesson</a>
 <header class="site-header">
 <a class="site-name" href="../index.html">PBR Lab</a>
