@@ -24,7 +24,8 @@
  */
 import { ReactiveElement, adoptStyles, type CSSResultGroup, type PropertyValues } from '@lit/reactive-element';
 import type { ChangeSource, ParamChange, ParamStore, Schema, Values } from '../../state/schema';
-import { ParamStore as Store, attributeToName, sameValue } from '../../state/schema';
+import { ParamStore as Store, attributeToName } from '../../state/schema';
+import { applyEntry, makeLinkEntry, unknownNamesMessage } from './link-entry';
 import type { LinkEntry, LinkValue } from '../../state/link';
 import { registerWidgetTag } from './page-state';
 import { createTools } from './share';
@@ -32,7 +33,7 @@ import type { WidgetExports } from './exports';
 import { unknownAttributeMessage, unknownAttributes } from './attributes';
 import { renderMessageBox, type MessageAction } from './messages';
 import { getPageRenderer, type ContextState } from '../../gl/core/renderer';
-import { attributeText, clip } from '../../format';
+import { attributeText } from '../../format';
 import { setHtml } from './html';
 
 /** Attributes some widgets share, declared once: see `static commonAttributes`. */
@@ -215,29 +216,21 @@ export abstract class PbrElement<S extends Schema> extends ReactiveElement {
     return [...ctor.commonAttributes, ...ctor.extraAttributes];
   }
 
-  /**
-   * This widget's part of a state link, under `key`. A parameter is in it when it differs from
-   * its default or when the page's markup sets it (so opening the link on that page restores a
-   * value the reader moved back to the default); the other attributes as they are, and null for
-   * one the markup had that is gone. Opening the link applies this over the page's markup.
-   */
+  /** This widget's part of a state link, under `key` (./link-entry.ts says which values). */
   linkEntry(key: string): LinkEntry {
     const ctor = this.widgetClass;
-    const markup = this.markupAttributes ?? new Set<string>();
-    const p: Record<string, LinkValue> = {};
-    for (const [name, spec] of Object.entries(ctor.schema)) {
-      const value = this.store.values[name as keyof S & string] as LinkValue;
-      if (!sameValue(value, spec.default) || markup.has(spec.attribute) || this.hasAttribute(spec.attribute))
-        p[name] = Array.isArray(value) ? [...value] : value;
-    }
-    const a: Record<string, string | null> = {};
-    for (const attr of this.stateAttributes) {
-      const text = this.getAttribute(attr);
-      if (text !== null) a[attr] = text;
-      else if (markup.has(attr)) a[attr] = null;
-    }
-    const x = this.linkExtras();
-    return { t: ctor.tag, k: key, p, ...(Object.keys(a).length ? { a } : {}), ...(x && Object.keys(x).length ? { x } : {}) };
+    return makeLinkEntry(
+      {
+        tag: ctor.tag,
+        schema: ctor.schema,
+        values: this.store.values,
+        markup: this.markupAttributes ?? new Set<string>(),
+        stateAttributes: this.stateAttributes,
+        element: this,
+        extras: this.linkExtras(),
+      },
+      key,
+    );
   }
 
   /** State that is neither a parameter nor an attribute (the lobe's 3D camera), for a link; null for none. */
@@ -256,27 +249,17 @@ export abstract class PbrElement<S extends Schema> extends ReactiveElement {
    * does not have are reported in one message and ignored.
    */
   applyLinkEntry(entry: LinkEntry): void {
-    const schema = this.widgetClass.schema;
-    const unknown: string[] = [];
-    for (const [name, value] of Object.entries(entry.p)) {
-      if (Object.hasOwn(schema, name)) this.store.set(name as keyof S & string, value, 'link');
-      else unknown.push(name);
-    }
-    for (const [attr, text] of Object.entries(entry.a ?? {})) {
-      if (!this.stateAttributes.includes(attr)) unknown.push(attr);
-      else if (text === null) this.removeAttribute(attr);
-      else if (typeof text === 'string') this.setAttribute(attr, text);
-      else unknown.push(attr);
-    }
-    if (entry.x) unknown.push(...this.applyLinkExtras(entry.x));
-    const names = unknown
-      .slice(0, 3)
-      .map((n) => clip(n))
-      .join(', ');
-    this.setMessage(
-      LINK_KEY,
-      unknown.length ? `The link sets ${names}${unknown.length > 3 ? ', …' : ''}, which <${this.localName}> does not have; ignored.` : null,
+    const unknown = applyEntry(
+      {
+        schema: this.widgetClass.schema,
+        stateAttributes: this.stateAttributes,
+        element: this,
+        setParam: (name, value) => this.store.set(name as keyof S & string, value, 'link'),
+        applyExtras: (extras) => this.applyLinkExtras(extras),
+      },
+      entry,
     );
+    this.setMessage(LINK_KEY, unknownNamesMessage(this.localName, unknown));
   }
 
   /** The page's WebGL context was lost, gave up coming back, or works again (./renderer.ts tells). */
