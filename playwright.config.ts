@@ -23,6 +23,7 @@ export default defineConfig({
     command: `npx vite --port ${port} --strictPort --host 127.0.0.1`,
     url: `http://127.0.0.1:${port}/`,
     reuseExistingServer: false,
+    env: { PBR_NO_HMR: '1' },
     timeout: 120_000,
     // Vite 8 keeps a dev-server lock; SIGINT lets it release so back-to-back runs work.
     gracefulShutdown: { signal: 'SIGINT', timeout: 2000 },

@@ -94,7 +94,9 @@ export default defineConfig(({ command }) => ({
   // Lit's production build in dev too: its development build warns in the console ("Lit is in
   // dev mode"), and every widget's console output is part of what the tests check.
   resolve: { conditions: ['module', 'browser', 'production'] },
-  server: { host: '127.0.0.1' },
+  // Under test (PBR_NO_HMR, set by playwright.config.ts) no hot reload: a file saved while a
+  // suite runs must not reload the page a test is reading.
+  server: { host: '127.0.0.1', hmr: process.env.PBR_NO_HMR ? false : undefined },
   cacheDir: port ? `node_modules/.vite/port-${port}` : 'node_modules/.vite',
   // Lesson pages are virtual HTML the dependency scanner cannot crawl: name their entries, so a
   // fresh cache optimises three.js at startup instead of mid-test (which reloads the page).

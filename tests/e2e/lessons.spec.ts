@@ -18,13 +18,16 @@ const lessons = listLessons(path.join(ROOT, 'lessons'), ROOT);
 const WIDGET_TAGS = ['pbr-material', 'pbr-lobe', 'pbr-energy', 'pbr-furnace', 'pbr-ibl'] as const;
 
 /**
- * 120 s for a lesson, and 60 s more for each <pbr-ibl> on it: each precomputes and converges
- * its ground truth on SwiftShader when it scrolls in (lesson 9's three take about 65 s here on a
- * quiet machine, twice that on a busy one).
+ * 120 s for a lesson, 60 s more for each <pbr-ibl> on it and 120 s more for each <pbr-furnace>:
+ * each converges a progressive ground truth on SwiftShader while it is in view (lesson 9's three
+ * <pbr-ibl> take about 65 s here on a quiet machine, twice that on a busy one; lesson 2, whose
+ * furnace sums 512 samples a pixel, ran past 120 s in CI on a slow day). The limits only have
+ * to catch a hang.
  */
 function lessonTimeout(file: string): number {
-  const ibl = readFileSync(file, 'utf8').split('<pbr-ibl').length - 1;
-  return 120_000 + 60_000 * ibl;
+  const text = readFileSync(file, 'utf8');
+  const count = (tag: string) => text.split(`<${tag}`).length - 1;
+  return 120_000 + 60_000 * count('pbr-ibl') + 120_000 * count('pbr-furnace');
 }
 
 for (const lesson of lessons) {
