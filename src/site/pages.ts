@@ -5,6 +5,7 @@
  * returns its HTML; the page's own script does the rest.
  */
 import { renderEmbedPage } from './embed-template.ts';
+import { renderPlaygroundPage } from './playground-template.ts';
 import { renderReferencePageFromSource } from './reference-template.ts';
 
 export interface SitePage {
@@ -18,4 +19,6 @@ export const SITE_PAGES: readonly SitePage[] = [
   { path: 'embed.html', render: renderEmbedPage },
   // Every widget's attributes, properties, events and read-out, from the schemas and the manifest's analysis.
   { path: 'reference.html', render: () => renderReferencePageFromSource() },
+  // The shader playground: a free one and the exercises (?exercise=<id>).
+  { path: 'playground.html', render: renderPlaygroundPage },
 ];

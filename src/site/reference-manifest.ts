@@ -24,6 +24,7 @@ import * as analyzer from '@custom-elements-manifest/analyzer';
 import type { AnalyzePhaseParams, Plugin } from '@custom-elements-manifest/analyzer';
 import type { Attribute, ClassDeclaration, ClassField, ClassMethod, CustomElement, Event, Package, Reference } from 'custom-elements-manifest/schema';
 import { ENERGY_SCHEMA } from '../state/energy.ts';
+import { PLAYGROUND_SCHEMA } from '../state/playground.ts';
 import { FURNACE_SCHEMA } from '../state/furnace.ts';
 import { IBL_SCHEMA } from '../state/ibl.ts';
 import { LOBE_SCHEMA } from '../state/lobe.ts';
@@ -42,6 +43,7 @@ export const WIDGET_SCHEMAS: Readonly<Record<string, Schema>> = {
   ENERGY_SCHEMA,
   FURNACE_SCHEMA,
   IBL_SCHEMA,
+  PLAYGROUND_SCHEMA,
 };
 
 type Ts = AnalyzePhaseParams['ts'];

@@ -15,6 +15,7 @@ import { FURNACE_SCHEMA } from '../../../src/state/furnace';
 import { IBL_SCHEMA } from '../../../src/state/ibl';
 import { LOBE_SCHEMA } from '../../../src/state/lobe';
 import { MATERIAL_SCHEMA } from '../../../src/state/material';
+import { PLAYGROUND_SCHEMA } from '../../../src/state/playground';
 import type { Schema } from '../../../src/state/schema';
 import { analyzeWidgets, BUNDLE_MODULE, headerSummary, pbrWidgetsPlugin, widgetModules, type ElementDoc } from '../../../src/site/reference-manifest';
 import { renderReferencePage } from '../../../src/site/reference-template';
@@ -28,6 +29,7 @@ const SCHEMAS: Readonly<Record<string, Schema>> = {
   'pbr-energy': ENERGY_SCHEMA,
   'pbr-furnace': FURNACE_SCHEMA,
   'pbr-ibl': IBL_SCHEMA,
+  'pbr-playground': PLAYGROUND_SCHEMA,
 };
 
 /** Attributes that are not schema parameters, per widget (its commonAttributes and extraAttributes). */
@@ -37,6 +39,7 @@ const OTHER_ATTRIBUTES: Readonly<Record<string, readonly string[]>> = {
   'pbr-energy': ['compact'],
   'pbr-furnace': ['label'],
   'pbr-ibl': ['compact', 'label'],
+  'pbr-playground': ['controls', 'exercise', 'label'],
 };
 
 const READOUTS: Readonly<Record<string, string>> = {
@@ -45,6 +48,7 @@ const READOUTS: Readonly<Record<string, string>> = {
   'pbr-energy': 'EnergyReadout',
   'pbr-furnace': 'FurnaceReadout',
   'pbr-ibl': 'IblReadout',
+  'pbr-playground': 'PlaygroundReadout',
 };
 
 const { manifest, widgets } = analyzeWidgets(ROOT);
@@ -52,7 +56,7 @@ const elements = manifest.modules.flatMap((m) => m.declarations ?? []).filter((d
 const byTag = new Map(elements.map((d) => [d.tagName, d]));
 
 describe('custom-elements.json', () => {
-  it('declares the five widgets, in one module (the bundle), each defined under its tag', () => {
+  it('declares the six widgets, in one module (the bundle), each defined under its tag', () => {
     expect(elements.map((d) => d.tagName)).toEqual(Object.keys(SCHEMAS));
     expect(manifest.modules.map((m) => m.path)).toEqual([BUNDLE_MODULE]);
     const definitions = (manifest.modules[0]!.exports ?? []).filter((e) => e.kind === 'custom-element-definition');

@@ -1,0 +1,251 @@
+/**
+ * The picture of one <pbr-playground>: the reader's sphere and the reference sphere, each
+ * rendered as linear radiance into a float target (shaders/playground/sphere.frag), then put
+ * side by side on the widget's canvas by one composite pass (shaders/playground/composite.frag:
+ * tone mapping, the NaN / negative overlays, the false-colour difference).
+ *
+ * The reader's material is the widget's own (made only from a text the driver compiled,
+ * ./program.ts); the reference's and the composite's are shared page-wide through the program
+ * cache. After each draw the two targets are read back to count what the overlays mark and the
+ * largest difference (`measures`), for the readout and the scale.
+ */
+import * as THREE from 'three';
+import type { Vec3 } from '../../brdf/index';
+import { drawFullscreen } from '../core/fullscreenPass';
+import { createProgram, programCache } from '../core/programs';
+import { floatTarget } from '../core/targets';
+import { toneMappingId, type ToneMapping } from '../core/toneMapping';
+import { defineUniforms, float, int, texture, vec2, vec3 } from '../core/uniforms';
+import { buildShader } from '../core/shaderLoader';
+import { CAMERA_DISTANCE, directionFromAngles, FOV_DEG } from '../material/view';
+import { type MaterialVariant, variantKey } from '../material/variants';
+import { composeReaderFiles } from './compose';
+import { buildSphereShaders } from './program';
+
+export const SPHERE_UNIFORMS = defineUniforms({
+  uAlbedo: vec3(),
+  uMetallic: float(),
+  uRoughness: float(),
+  uLightDirection: vec3(0, 0, 1),
+  uLightIrradiance: vec3(),
+});
+
+const COMPOSITE_UNIFORMS = defineUniforms({
+  uYours: texture(),
+  uReference: texture(),
+  uSize: vec2(1, 1),
+  uExposure: float(),
+  uToneMapping: int(),
+  uShowDifference: int(),
+  uOverlay: int(1),
+  uDifferenceScale: float(1),
+});
+
+/** A value of one of the reader's own uniforms (an annotated slider, colour or toggle). */
+export type ReaderUniformValue = number | boolean | Vec3;
+
+export interface PlaygroundValues {
+  albedo: Vec3;
+  metallic: number;
+  roughness: number;
+  lightAzimuth: number;
+  lightElevation: number;
+  /** colour x intensity of the one light (irradiance at normal incidence) */
+  lightIntensity: number;
+  exposure: number;
+  toneMapping: ToneMapping;
+  showDifference: boolean;
+  overlay: boolean;
+  /** The summed |difference| at the top of the false-colour scale. */
+  differenceScale: number;
+  readerUniforms: Readonly<Record<string, ReaderUniformValue>>;
+}
+
+export interface PictureMeasures {
+  /** Surface pixels of the reader's sphere. */
+  pixels: number;
+  nonFinite: number;
+  negative: number;
+  /** Largest summed |yours - reference| over the surface (NaN pixels left out). */
+  maxDifference: number;
+}
+
+let sphere: THREE.SphereGeometry | null = null;
+/** The playground's sphere mesh, the same tessellation as <pbr-material>'s. */
+function sphereGeometry(): THREE.SphereGeometry {
+  sphere ??= new THREE.SphereGeometry(1, 96, 64);
+  return sphere;
+}
+
+/** The reference sphere's material of a variant: the sphere entry with no reader text, shared by every playground. */
+function referenceMaterial(variant: MaterialVariant): THREE.RawShaderMaterial {
+  return programCache.get(`pbr-playground reference ${variantKey(variant)}`, (name) =>
+    createProgram(name, { ...buildSphereShaders(variant, composeReaderFiles('').files), uniforms: SPHERE_UNIFORMS }),
+  ).material;
+}
+
+function compositeMaterial(): THREE.RawShaderMaterial {
+  return programCache.get('pbr-playground composite', (name) =>
+    createProgram(name, {
+      vertex: buildShader('fullscreen.vert', { stage: 'vertex' }),
+      fragment: buildShader('playground/composite.frag', { stage: 'fragment' }),
+      uniforms: COMPOSITE_UNIFORMS,
+      pass: true,
+    }),
+  ).material;
+}
+
+/** A material for the reader's sphere from shaders the driver accepted, with the reader's own uniforms added. */
+export function readerMaterial(
+  name: string,
+  shaders: ReturnType<typeof buildSphereShaders>,
+  own: Readonly<Record<string, ReaderUniformValue>>,
+): THREE.RawShaderMaterial {
+  const material = createProgram(name, { ...shaders, uniforms: SPHERE_UNIFORMS }).material;
+  for (const [key, value] of Object.entries(own)) material.uniforms[key] = { value: uniformValue(value) };
+  return material;
+}
+
+function uniformValue(value: ReaderUniformValue): number | boolean | THREE.Vector3 {
+  return typeof value === 'object' ? new THREE.Vector3(value[0], value[1], value[2]) : value;
+}
+
+export class PlaygroundView {
+  private readonly scene = new THREE.Scene();
+  private readonly camera = new THREE.PerspectiveCamera(FOV_DEG, 1, 0.1, 20);
+  private readonly mesh = new THREE.Mesh(sphereGeometry());
+  private reader: THREE.RawShaderMaterial | null = null;
+  private variant: MaterialVariant | null = null;
+  private values: PlaygroundValues | null = null;
+  private targets: { yours: THREE.WebGLRenderTarget; reference: THREE.WebGLRenderTarget } | null = null;
+  private readback: Float32Array = new Float32Array(0);
+  measures: PictureMeasures | null = null;
+
+  constructor() {
+    this.mesh.frustumCulled = false;
+    this.scene.add(this.mesh);
+  }
+
+  /** Show the reader's material (null: the reference on both sides); the previous one is disposed. */
+  setReader(material: THREE.RawShaderMaterial | null, variant: MaterialVariant): void {
+    if (this.reader && this.reader !== material) this.reader.dispose();
+    this.reader = material;
+    this.variant = variant;
+  }
+
+  get hasReader(): boolean {
+    return this.reader !== null;
+  }
+
+  setValues(values: PlaygroundValues): void {
+    this.values = values;
+    const [x, y, z] = directionFromAngles(0, 0);
+    this.camera.position.set(x * CAMERA_DISTANCE, y * CAMERA_DISTANCE, z * CAMERA_DISTANCE);
+    this.camera.lookAt(0, 0, 0);
+    this.camera.updateMatrixWorld();
+  }
+
+  /** RenderClient.draw: both spheres into their targets, then the composite onto the canvas rectangle. */
+  draw(renderer: THREE.WebGLRenderer, width: number, height: number): void {
+    const v = this.values;
+    if (!v || !this.variant) return;
+    const paneWidth = Math.max(1, Math.floor(width / 2));
+    const targets = this.ensureTargets(paneWidth, height);
+    if (this.camera.aspect !== paneWidth / height) {
+      this.camera.aspect = paneWidth / height;
+      this.camera.updateProjectionMatrix();
+    }
+    const reference = referenceMaterial(this.variant);
+    this.renderSphere(renderer, this.reader ?? reference, targets.yours, v);
+    this.renderSphere(renderer, reference, targets.reference, v);
+    const composite = compositeMaterial();
+    COMPOSITE_UNIFORMS.set(COMPOSITE_UNIFORMS.of(composite), {
+      uYours: targets.yours.texture,
+      uReference: targets.reference.texture,
+      uSize: [width, height],
+      uExposure: v.exposure,
+      uToneMapping: toneMappingId(v.toneMapping),
+      uShowDifference: v.showDifference ? 1 : 0,
+      uOverlay: v.overlay ? 1 : 0,
+      uDifferenceScale: v.differenceScale,
+    });
+    composite.uniformsNeedUpdate = true;
+    drawFullscreen(renderer, composite, { target: null });
+    this.measures = this.measure(renderer, targets, paneWidth, height);
+  }
+
+  /** Free the targets (the widget left the page). */
+  dispose(): void {
+    this.targets?.yours.dispose();
+    this.targets?.reference.dispose();
+    this.targets = null;
+    this.reader?.dispose();
+    this.reader = null;
+  }
+
+  private renderSphere(renderer: THREE.WebGLRenderer, material: THREE.RawShaderMaterial, target: THREE.WebGLRenderTarget, v: PlaygroundValues): void {
+    const u = SPHERE_UNIFORMS.of(material);
+    SPHERE_UNIFORMS.set(u, {
+      uAlbedo: v.albedo,
+      uMetallic: v.metallic,
+      uRoughness: v.roughness,
+      uLightDirection: directionFromAngles(v.lightAzimuth, v.lightElevation),
+      uLightIrradiance: [v.lightIntensity, v.lightIntensity, v.lightIntensity],
+    });
+    if (material === this.reader)
+      for (const [key, value] of Object.entries(v.readerUniforms)) {
+        const slot = material.uniforms[key];
+        if (slot) slot.value = uniformValue(value);
+      }
+    material.uniformsNeedUpdate = true;
+    this.mesh.material = material;
+    const previous = renderer.getRenderTarget();
+    const clear = renderer.getClearColor(new THREE.Color());
+    const clearAlpha = renderer.getClearAlpha();
+    renderer.setRenderTarget(target);
+    renderer.setClearColor(0x000000, 0);
+    renderer.clear(true, true, false);
+    renderer.render(this.scene, this.camera);
+    renderer.setClearColor(clear, clearAlpha);
+    renderer.setRenderTarget(previous);
+  }
+
+  private ensureTargets(width: number, height: number): { yours: THREE.WebGLRenderTarget; reference: THREE.WebGLRenderTarget } {
+    if (this.targets && this.targets.yours.width === width && this.targets.yours.height === height) return this.targets;
+    this.targets?.yours.dispose();
+    this.targets?.reference.dispose();
+    const make = (name: string) => floatTarget(width, height, { name, filter: 'nearest', depth: true });
+    this.targets = { yours: make('pbr-playground yours'), reference: make('pbr-playground reference') };
+    return this.targets;
+  }
+
+  private measure(renderer: THREE.WebGLRenderer, targets: NonNullable<PlaygroundView['targets']>, width: number, height: number): PictureMeasures {
+    const n = width * height * 4;
+    if (this.readback.length !== 2 * n) this.readback = new Float32Array(2 * n);
+    const yours = this.readback.subarray(0, n);
+    const reference = this.readback.subarray(n);
+    renderer.readRenderTargetPixels(targets.yours, 0, 0, width, height, yours);
+    renderer.readRenderTargetPixels(targets.reference, 0, 0, width, height, reference);
+    return measurePixels(yours, reference);
+  }
+}
+
+/** Counts over two RGBA float pictures of the same size (alpha 1 = surface). */
+export function measurePixels(yours: Float32Array, reference: Float32Array): PictureMeasures {
+  const m: PictureMeasures = { pixels: 0, nonFinite: 0, negative: 0, maxDifference: 0 };
+  for (let i = 0; i < yours.length; i += 4) {
+    if (!(yours[i + 3]! > 0.5)) continue;
+    m.pixels++;
+    const r = yours[i]!;
+    const g = yours[i + 1]!;
+    const b = yours[i + 2]!;
+    if (!Number.isFinite(r) || !Number.isFinite(g) || !Number.isFinite(b)) {
+      m.nonFinite++;
+      continue;
+    }
+    if (r < 0 || g < 0 || b < 0) m.negative++;
+    const d = Math.abs(r - reference[i]!) + Math.abs(g - reference[i + 1]!) + Math.abs(b - reference[i + 2]!);
+    if (d > m.maxDifference) m.maxDifference = d;
+  }
+  return m;
+}

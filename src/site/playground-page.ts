@@ -1,0 +1,32 @@
+/** Entry of the playground page: page chrome, the widgets, the exercise list and ?exercise=<id>. */
+import './projector';
+import './page.css';
+import './print.css';
+import './offline';
+import { EXERCISES, exerciseById } from '../widgets/playground/exercises/index';
+import '../widgets/index';
+import { installPageLinks } from './page-links';
+
+function listExercises(): void {
+  const list = document.querySelector('.exercise-list');
+  if (!list) return;
+  for (const e of EXERCISES) {
+    const li = document.createElement('li');
+    const a = document.createElement('a');
+    a.href = `?exercise=${encodeURIComponent(e.id)}#exercises`;
+    a.textContent = e.title;
+    li.append(a);
+    list.append(li);
+  }
+}
+
+/** ?exercise=<id> picks the exercise of the second playground (an unknown id keeps the default). */
+function applyExerciseParam(): void {
+  const id = new URLSearchParams(location.search).get('exercise');
+  const el = document.getElementById('exercise-playground');
+  if (id && el && exerciseById(id)) el.setAttribute('exercise', id);
+}
+
+listExercises();
+applyExerciseParam();
+installPageLinks(new URL('.', location.href));
