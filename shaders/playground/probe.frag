@@ -4,11 +4,12 @@
 //   1: the terms called directly on given scalar arguments (D_GGX, F_Schlick, G/V_SchlickGGX),
 //      inputs W x 2H: rows y and y + H hold (NdotV, NdotL, NdotH, NxH2) and (VdotH, alpha, F0, F90);
 //      out0 = (D_GGX, F_Schlick float, F_Schlick vec3 red, -), out1 = (G_SchlickGGX, V_SchlickGGX, -, -).
-//   0: the BRDF as the material shader shades it (lessonShade at the default variant, so a
-//      reader's brdfLobes, specularF0, fresnel, ... are used as in the picture),
+//   0: the BRDF as the playground's sphere shades it (evaluateTerms of brdf/evaluateBrdf.glsl,
+//      shaders/playground/sphere.frag), so a reader's brdfLobes, specularF0, fresnel, ... are
+//      used as in the picture,
 //      inputs W x 4H: (albedo, metallic), (n, roughness), (v, -), (l, -);
 //      out0 = (diffuse, valid), out1 = (specular, -).
-#include "lesson/shading.glsl"
+#include "brdf/evaluateBrdf.glsl"
 
 uniform highp sampler2D uInputs;
 uniform int uRows;
@@ -34,7 +35,7 @@ void main() {
   vec4 b = probeInput(p, 1);
   vec4 c = probeInput(p, 2);
   vec4 d = probeInput(p, 3);
-  BrdfTerms t = lessonShade(Material(a.rgb, a.a, b.w), b.xyz, c.xyz, d.xyz);
+  BrdfTerms t = evaluateTerms(Material(a.rgb, a.a, b.w), b.xyz, c.xyz, d.xyz);
   outA = vec4(t.diffuse, t.valid ? 1.0 : 0.0);
   outB = vec4(t.specular, 0.0);
 #endif

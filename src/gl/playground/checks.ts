@@ -16,8 +16,11 @@
  *   operations, and a textbook form of D (1 - (n.h)^2 from n.h) loses up to 6e-8 / alpha^2 = 4e-5
  *   at the grid's smallest roughness. 1e-3 passes every correct way of writing a term and fails
  *   every wrong constant, exponent or argument (those are off by percent, not parts per million).
- * - RECIPROCITY_TOLERANCE 1e-4 relative: f(v, l) and f(l, v) share h; a reciprocal BRDF differs
- *   only by the rounding of v.h against l.h (~1e-7), a non-reciprocal one by O(1).
+ * - RECIPROCITY_TOLERANCE 1e-3 relative: f(v, l) and f(l, v) share h, and v.h = l.h in exact
+ *   arithmetic; in fp32 they differ by the rounding of |v|^2 - |l|^2 over |v + l|, which is small
+ *   where v and l nearly face each other across n (|v + l| = 0.05 on the grid): 2e-6 in v.h,
+ *   which Fresnel's slope turns into up to 1.1e-4 of the diffuse weight 1 - F (measured on
+ *   SwiftShader with the reference's own lobes). A non-reciprocal BRDF differs by O(1).
  * - FURNACE_TOLERANCE 1e-3 above 1: the albedo rule errs by < 2e-5 (ALBEDO_QUADRATURE_ERROR_BOUND)
  *   and fp32 evaluation by ~1e-6, so 1e-3 is 50x what the measurement itself can err by; a lobe
  *   that breaks energy conservation (a missing 1/pi, a missing denominator) is off by a factor.
@@ -36,7 +39,7 @@ import { PlaygroundProbe } from './probe';
 
 export const REFERENCE_RELATIVE_TOLERANCE = 1e-3;
 export const REFERENCE_ABSOLUTE_TOLERANCE = 1e-6;
-export const RECIPROCITY_TOLERANCE = 1e-4;
+export const RECIPROCITY_TOLERANCE = 1e-3;
 export const FURNACE_TOLERANCE = 1e-3;
 export const NDF_TOLERANCE = 1e-3;
 export const NEGATIVE_TOLERANCE = 1e-6;

@@ -42,5 +42,5 @@ vec3 F_Schlick(float VdotH, vec3 F0) {
     { kind: 'fresnel-factor', incidence: 'grazing', hint: 'Toward grazing v.h is small, so (1 - v.h)^5 is close to 1 and F close to F90.' },
     { kind: 'finite', target: 'F_Schlick' },
   ],
-  starterFails: ['Matches the reference F_Schlick(VdotH, F0, F90)', 'Fresnel toward grazing'],
+  starterFails: ['Matches the reference F_Schlick(VdotH, F0, F90)', 'Matches the reference F_Schlick(VdotH, vec3 F0)', 'Fresnel toward grazing'],
 };
