@@ -160,8 +160,9 @@ function compileFailure(e: unknown, files: ShaderFileSet): CheckResult {
 /** The checks on any evaluator (the GPU probe, or the TS reference in tests). */
 export async function runChecksWith(evaluator: ProbeEvaluator, checks: readonly CheckSpec[]): Promise<CheckResult[]> {
   const out: CheckResult[] = [];
+  const shared = memoised(evaluator);
   for (const spec of checks) {
-    const result = await runOne(evaluator, spec);
+    const result = await runOne(shared, spec);
     out.push({ ...result, ...(spec.name ? { name: spec.name } : {}), ...(!result.passed && spec.hint ? { hint: spec.hint } : {}) });
   }
   return out;
@@ -238,16 +239,40 @@ export function referenceErrorRatio(value: number, reference: number): number {
   return Math.abs(value - reference) / Math.max(REFERENCE_RELATIVE_TOLERANCE * Math.abs(reference), REFERENCE_ABSOLUTE_TOLERANCE);
 }
 
+/** The grids, built once, with their input arrays: the same array each time, so memoised() can recognise it. */
+let grids: { terms: ReturnType<typeof termGrid>; termArgs: TermArgs[]; brdf: ReturnType<typeof brdfGrid>; brdfSamples: BrdfSample[] } | undefined;
+function sharedGrids() {
+  if (!grids) {
+    const terms = termGrid();
+    const brdf = brdfGrid();
+    grids = { terms, termArgs: terms.map((g) => g.args), brdf, brdfSamples: brdf.map((g) => g.sample) };
+  }
+  return grids;
+}
+
+/**
+ * An evaluator that answers a request for an input array it has seen (the shared grids, which
+ * several checks of one run evaluate) from memory, so each grid is drawn once per run.
+ */
+function memoised(evaluator: ProbeEvaluator): ProbeEvaluator {
+  const terms = new Map<readonly TermArgs[], Promise<TermValues[]>>();
+  const brdf = new Map<readonly BrdfSample[], Promise<BrdfSampleValue[]>>();
+  return {
+    terms: (args) => terms.get(args) ?? terms.set(args, evaluator.terms(args)).get(args)!,
+    brdf: (samples) => brdf.get(samples) ?? brdf.set(samples, evaluator.brdf(samples)).get(samples)!,
+  };
+}
+
 async function evaluateTermGrid(evaluator: ProbeEvaluator): Promise<{ point: GridPoint; args: TermArgs; value: TermValues }[]> {
-  const grid = termGrid();
-  const values = await evaluator.terms(grid.map((g) => g.args));
-  return grid.map((g, k) => ({ ...g, value: values[k]! }));
+  const { terms, termArgs } = sharedGrids();
+  const values = await evaluator.terms(termArgs);
+  return terms.map((g, k) => ({ ...g, value: values[k]! }));
 }
 
 async function evaluateBrdfGrid(evaluator: ProbeEvaluator): Promise<{ point: GridPoint; sample: BrdfSample; value: BrdfSampleValue }[]> {
-  const grid = brdfGrid();
-  const values = await evaluator.brdf(grid.map((g) => g.sample));
-  return grid.map((g, k) => ({ ...g, value: values[k]! }));
+  const { brdf, brdfSamples } = sharedGrids();
+  const values = await evaluator.brdf(brdfSamples);
+  return brdf.map((g, k) => ({ ...g, value: values[k]! }));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -301,9 +326,9 @@ async function checkReciprocity(evaluator: ProbeEvaluator, target: 'brdf' | 'G_S
     if (!(ratio <= worst.ratio)) worst = { ratio, where, a, b };
   };
   if (target === 'brdf') {
-    const grid = brdfGrid();
+    const { brdf: grid, brdfSamples } = sharedGrids();
     const swapped = grid.map(({ sample }) => ({ ...sample, v: sample.l, l: sample.v }));
-    const [fwd, back] = await Promise.all([evaluator.brdf(grid.map((g) => g.sample)), evaluator.brdf(swapped)]);
+    const [fwd, back] = await Promise.all([evaluator.brdf(brdfSamples), evaluator.brdf(swapped)]);
     grid.forEach((g, k) => {
       const a = brdfChannels(fwd[k]!);
       const b = brdfChannels(back[k]!);
@@ -312,9 +337,9 @@ async function checkReciprocity(evaluator: ProbeEvaluator, target: 'brdf' | 'G_S
       });
     });
   } else {
-    const grid = termGrid();
+    const { terms: grid, termArgs } = sharedGrids();
     const swapped = grid.map(({ args }) => ({ ...args, NdotV: args.NdotL, NdotL: args.NdotV }));
-    const [fwd, back] = await Promise.all([evaluator.terms(grid.map((g) => g.args)), evaluator.terms(swapped)]);
+    const [fwd, back] = await Promise.all([evaluator.terms(termArgs), evaluator.terms(swapped)]);
     grid.forEach((g, k) => {
       note(fwd[k]![target], back[k]![target], pointWhere(g.point));
     });
@@ -551,15 +576,19 @@ async function checkWeakFurnace(evaluator: ProbeEvaluator): Promise<CheckResult>
 // ---------------------------------------------------------------------------------------------
 // Agreement with the TS reference
 
-/** Grid points of a named input set (see ReferenceInputs). */
-function referencePoints(inputs: ReferenceInputs): { point: GridPoint; sample: BrdfSample }[] {
-  const grid = brdfGrid();
+function pointsAndSamples(points: { point: GridPoint; sample: BrdfSample }[]) {
+  return { points, samples: points.map((p) => p.sample) };
+}
+
+/** Grid points of a named input set (see ReferenceInputs), with their samples. */
+function referencePoints(inputs: ReferenceInputs): { points: { point: GridPoint; sample: BrdfSample }[]; samples: BrdfSample[] } {
+  const { brdf: grid, brdfSamples } = sharedGrids();
   switch (inputs) {
     case 'grid':
-      return grid;
+      return { points: grid, samples: brdfSamples };
     case 'roughness-peak':
       // A white metal (F = 1) in the mirror configuration (h = n): D V there depends on alpha alone.
-      return grid.filter((g) => g.sample.material.metallic === 1 && g.point.NdotV === g.point.NdotL && g.point.phi === Math.PI);
+      return pointsAndSamples(grid.filter((g) => g.sample.material.metallic === 1 && g.point.NdotV === g.point.NdotL && g.point.phi === Math.PI));
   }
 }
 
@@ -570,8 +599,8 @@ async function checkReference(evaluator: ProbeEvaluator, target: CheckTarget, in
     if (!(ratio <= worst.ratio)) worst = { ratio, where, value, reference, label };
   };
   if (target === 'brdf') {
-    const points = referencePoints(inputs);
-    const values = await evaluator.brdf(points.map((p) => p.sample));
+    const { points, samples } = referencePoints(inputs);
+    const values = await evaluator.brdf(samples);
     points.forEach((p, k) => {
       const mine = brdfChannels(values[k]!);
       const ref = brdfChannels(referenceBrdf(p.sample));
