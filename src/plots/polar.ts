@@ -134,3 +134,53 @@ export function angleTicks(radius: number, labelOffset = 14): AngleTick[] {
     return { deg, x, y, label: deg % 30 === 0 ? { text: `${Math.abs(deg)}°`, x: lx, y: ly } : null };
   });
 }
+
+/** A ray label placed by `placeRayLabels`: its anchor point (plot coordinates) and SVG text-anchor. */
+export interface PlacedLabel {
+  x: number;
+  y: number;
+  anchor: 'start' | 'middle' | 'end';
+}
+
+/** Rays closer than this (8 degrees) have labels that would run into each other at the plot's label radius. */
+export const CLOSE_RAYS_RAD = (8 * Math.PI) / 180;
+/** Width of a label character at the plots' 12 px bold text, an upper estimate (0.62 em), for laying out a row of labels. */
+const LABEL_CHAR_PX = 7.5;
+/** Space between two labels laid out in one row, px. */
+const LABEL_GAP_PX = 8;
+
+/**
+ * Labels for rays at angles t, at radius r. A lone ray's label sits where the ray meets the circle,
+ * anchored away from the normal. Rays within CLOSE_RAYS_RAD of each other (a chain of neighbours)
+ * share one row, in angle order left to right, centred where their mean angle meets the circle and
+ * shifted to stay inside [xMin, xMax]: at a view straight down the normal, "v", "mirror" and
+ * "peak" all point at 0 degrees and were drawn on top of each other.
+ */
+export function placeRayLabels(labels: readonly { t: number; text: string }[], r: number, xMin: number, xMax: number): PlacedLabel[] {
+  const out: PlacedLabel[] = new Array(labels.length);
+  const order = labels.map((_, i) => i).sort((a, b) => labels[a]!.t - labels[b]!.t);
+  const groups: number[][] = [];
+  for (const i of order) {
+    const last = groups.at(-1);
+    if (last && labels[i]!.t - labels[last.at(-1)!]!.t < CLOSE_RAYS_RAD) last.push(i);
+    else groups.push([i]);
+  }
+  const width = (i: number) => labels[i]!.text.length * LABEL_CHAR_PX;
+  for (const g of groups) {
+    if (g.length === 1) {
+      const t = labels[g[0]!]!.t;
+      const [x, y] = polarPoint(t, r);
+      out[g[0]!] = { x, y, anchor: t < -0.05 ? 'end' : t > 0.05 ? 'start' : 'middle' };
+      continue;
+    }
+    const mean = g.reduce((s, i) => s + labels[i]!.t, 0) / g.length;
+    const [cx, y] = polarPoint(mean, r);
+    const total = g.reduce((s, i) => s + width(i), 0) + LABEL_GAP_PX * (g.length - 1);
+    let x = Math.min(Math.max(cx - total / 2, xMin), xMax - total);
+    for (const i of g) {
+      out[i] = { x, y, anchor: 'start' };
+      x += width(i) + LABEL_GAP_PX;
+    }
+  }
+  return out;
+}

@@ -148,6 +148,16 @@ function headingIds(md: MarkdownIt): void {
   });
 }
 
+/**
+ * A table in a box that scrolls sideways, so a wide table never widens the page on a phone. The box
+ * is focusable and named, as a scrolling region must be for keyboard readers (WCAG 2.1.1).
+ */
+function scrollingTables(md: MarkdownIt): void {
+  md.renderer.rules['table_open'] = () =>
+    '<div class="table-scroll" tabindex="0" role="region" aria-label="Table (scrolls sideways on a narrow screen)"><table>\n';
+  md.renderer.rules['table_close'] = () => '</table></div>\n';
+}
+
 function containers(md: MarkdownIt): void {
   md.use(container, 'try', {
     validate: (params: string) => /^try\s*$/.test(params.trim()),
@@ -173,6 +183,7 @@ export function createMarkdown(repoRoot: string): MarkdownIt {
   md.block.ruler.before('fence', 'code_import', codeImportRule(repoRoot), { alt: ['paragraph'] });
   md.renderer.rules['code_import'] = renderCodeImport;
   containers(md);
+  scrollingTables(md);
   headingIds(md);
   return md;
 }

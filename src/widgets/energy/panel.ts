@@ -192,10 +192,13 @@ export class EnergyPanel {
       svgEl('line', { x1: F.margin.left, x2: F.width - F.margin.right, y1: t.pos, y2: t.pos }, g);
       svgText(t.label, { x: F.margin.left - 6, y: t.pos, 'text-anchor': 'end', 'dominant-baseline': 'middle' }, g);
     }
-    for (const t of s.xTicks) {
+    // The first x label starts at the axis and the last ends at the plot's edge: centred, the first
+    // ran into the y axis's bottom label (both "0.0" at the corner) and the last past the frame.
+    s.xTicks.forEach((t, i) => {
       svgEl('line', { x1: t.pos, x2: t.pos, y1: F.margin.top, y2: bottom }, g);
-      svgText(t.label, { x: t.pos, y: bottom + 14, 'text-anchor': 'middle' }, g);
-    }
+      const anchor = i === 0 ? 'start' : i === s.xTicks.length - 1 ? 'end' : 'middle';
+      svgText(t.label, { x: t.pos, y: bottom + 14, 'text-anchor': anchor }, g);
+    });
     const axis = svgEl('g', { class: 'axis' }, g);
     svgEl('line', { x1: F.margin.left, x2: F.width - F.margin.right, y1: bottom, y2: bottom }, axis);
     svgEl('line', { x1: F.margin.left, x2: F.margin.left, y1: F.margin.top, y2: bottom }, axis);

@@ -6,7 +6,7 @@
  */
 import { MAX_VIEW_ANGLE_DEG } from '../../state/lobe';
 import { DEG_TO_RAD, type LobePlot } from '../../plots/lobe-plot';
-import { LOBE_FRAME, angleTicks, gridArcPath, polarPoint, radialAxis, radialPath, type RadialAxis } from '../../plots/polar';
+import { LOBE_FRAME, angleTicks, gridArcPath, placeRayLabels, polarPoint, radialAxis, radialPath, type RadialAxis } from '../../plots/polar';
 import { setAttrs, svgEl, svgText } from '../base/svg';
 import { installThetaKeys, installThetaPointer, type ThetaInput } from './interaction';
 import { polarText, type LobeView, type LobeViewState } from './readout';
@@ -138,23 +138,27 @@ export class PolarLobeView implements LobeView {
       const [x, y] = polarPoint(t, r);
       return svgEl('line', { x1: 0, y1: 0, x2: x, y2: y, class: `ray ${cls}` }, this.g.rays);
     };
-    const label = (t: number, r: number, text: string, cls: string, dy = 0) => {
+    const label = (t: number, r: number, text: string, cls: string) => {
       const [x, y] = polarPoint(t, r);
-      svgText(text, { x, y: y + dy, class: cls, 'text-anchor': t < -0.05 ? 'end' : t > 0.05 ? 'start' : 'middle' }, this.g.labels);
+      svgText(text, { x, y, class: cls, 'text-anchor': t < -0.05 ? 'end' : t > 0.05 ? 'start' : 'middle' }, this.g.labels);
     };
     const thetaV = plot.input.thetaDeg * DEG_TO_RAD;
     const near = F.radius + 36; // outside the angle labels (radius + 14)
-    ray(-thetaV, F.radius, 'ray-view');
-    label(-thetaV, near, 'v', 'label-view');
     const peak = plot.main.peak;
-    // When the mirror and peak directions are close (< 8 deg), the label of the one nearer the
-    // horizon goes 8 px lower and the other 8 px higher, so both stay legible.
-    const close = Math.abs(peak.t - plot.mirror) < 8 * DEG_TO_RAD;
-    const peakLower = Math.abs(peak.t) >= Math.abs(plot.mirror);
+    ray(-thetaV, F.radius, 'ray-view');
     ray(plot.mirror, F.radius, 'ray-mirror');
-    label(plot.mirror, near, 'mirror', 'label-mirror', close ? (peakLower ? -8 : 8) : 0);
     ray(peak.t, F.radius, 'ray-peak');
-    label(peak.t, near, 'peak', 'label-peak', close ? (peakLower ? 8 : -8) : 0);
+    // v, mirror and peak: labels of rays close together share a row instead of overprinting.
+    const rays = [
+      { t: -thetaV, text: 'v', cls: 'label-view' },
+      { t: plot.mirror, text: 'mirror', cls: 'label-mirror' },
+      { t: peak.t, text: 'peak', cls: 'label-peak' },
+    ];
+    const placed = placeRayLabels(rays, near, -F.cx, F.width - F.cx);
+    rays.forEach((r, i) => {
+      const p = placed[i]!;
+      svgText(r.text, { x: p.x, y: p.y, class: r.cls, 'text-anchor': p.anchor }, this.g.labels);
+    });
     const [px, py] = polarPoint(peak.t, axis.toRadius(peak.value));
     svgEl('circle', { cx: px, cy: py, r: 4, class: 'dot-peak' }, this.g.labels);
     if (plot.compare) ray(plot.compare.peak.t, F.radius, 'ray-compare-peak');
