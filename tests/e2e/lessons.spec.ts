@@ -18,17 +18,24 @@ const lessons = listLessons(path.join(ROOT, 'lessons'), ROOT);
 const WIDGET_TAGS = ['pbr-material', 'pbr-lobe', 'pbr-energy', 'pbr-furnace', 'pbr-ibl'] as const;
 
 /**
- * 120 s for a lesson, 60 s more for each <pbr-ibl> on it and 120 s more for each <pbr-furnace>:
- * each converges a progressive ground truth on SwiftShader while it is in view (lesson 9's three
- * <pbr-ibl> take about 65 s here on a quiet machine, twice that on a busy one; lesson 2, whose
- * furnace sums 512 samples a pixel, ran past 120 s in CI on a slow day). The limits only have
- * to catch a hang.
+ * 120 s for a lesson, and 60 s more for each <pbr-ibl> or <pbr-furnace> on it: each converges a
+ * progressive ground truth on SwiftShader when it scrolls in (lesson 9's three <pbr-ibl> take
+ * about 65 s here on a quiet machine, twice that on a busy one; lesson 2 ran past 120 s in CI
+ * when its furnace summed all its samples). The limits only have to catch a hang.
  */
 function lessonTimeout(file: string): number {
   const text = readFileSync(file, 'utf8');
   const count = (tag: string) => text.split(`<${tag}`).length - 1;
-  return 120_000 + 60_000 * count('pbr-ibl') + 120_000 * count('pbr-furnace');
+  return 120_000 + 60_000 * (count('pbr-ibl') + count('pbr-furnace'));
 }
+
+/**
+ * A <pbr-furnace> in view refines its ground truth until all its samples are in (1,024 a pixel
+ * by default: minutes on SwiftShader on a slow day), and the page is not idle until then. What
+ * this test checks needs only its first samples, so its furnaces stop at the fewest the schema
+ * allows; tests/e2e/furnace-widget.spec.ts covers the sum itself.
+ */
+const FURNACE_TEST_SAMPLES = '16';
 
 for (const lesson of lessons) {
   test(`${lesson.slug}: loads cleanly, widgets render, axe clean`, async ({ page }) => {
@@ -36,6 +43,9 @@ for (const lesson of lessons) {
     const log = captureConsole(page);
     await countContexts(page);
     await page.goto(`/lessons/${lesson.slug}.html`);
+    await page.evaluate((n) => {
+      for (const f of document.querySelectorAll('pbr-furnace')) f.setAttribute('samples', n);
+    }, FURNACE_TEST_SAMPLES);
     await waitIdle(page);
     await expect(page.getByRole('heading', { level: 1 })).toHaveText(lesson.title);
     // No other pbr-* tag: a misspelt widget tag would otherwise render nothing, unnoticed.

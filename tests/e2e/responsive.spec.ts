@@ -19,17 +19,50 @@ import type { compareLut, comparePmrem } from './fixtures/steps';
  */
 const LONG_TASK_MS = 100;
 /**
- * What the test holds the page to: twice the 100 ms target, or twice the longest task of a plain
- * redraw of the same converged widget in the same page (no precomputation in it), whichever is
- * longer. SwiftShader draws on the CPU, whose speed on this machine varies from day to day (the
- * same commit, 95bf756, had no task over 100 ms on 2026-12-16 and tasks of 101 to 146 ms on
- * 2026-12-17; CI on a slower day had one of 237 ms): work that is not banded (the display's own
- * draw) slows with it, so the bar follows it. It still fails each thing this test was written
- * against, each many times a frame's work: three.js's PMREM in one call (1 to 3 s), a
- * prefilter level or the irradiance pass in one draw, a program's compile and first draw in the
- * same task (300 to 700 ms; and no program may compile at all the second time, checked below).
+ * What the test holds the page to: twice the 100 ms target on this machine at its usual speed,
+ * scaled by how much slower the page's main thread is at the time (cpuSlowdown), and never below
+ * twice the longest task of a plain redraw of the same converged widget in the same page (no
+ * precomputation in it). SwiftShader draws on the CPU, and this machine's speed varies from day
+ * to day (the same commit, 95bf756, had no task over 100 ms on 2026-12-16 and tasks of 101 to
+ * 146 ms on 2026-12-17; CI on a slower day had one of 237 ms): work that is not banded (the
+ * display's own draw) slows with it, so the bar follows it. It still fails each thing this test
+ * was written against, each many times a frame's work: three.js's PMREM in one call (1 to 3 s),
+ * a prefilter level or the irradiance pass in one draw, a program's compile and first draw in
+ * the same task (300 to 700 ms; and no program may compile at all the second time, checked
+ * below).
  */
 const LONG_TASK_BAR_MS = 2 * LONG_TASK_MS;
+
+/**
+ * The CPU probe's median time on this machine when nothing else runs (2 cores, 2026-12-17):
+ * the speed LONG_TASK_MS was set at.
+ */
+const PROBE_QUIET_MS = 36;
+
+/**
+ * How many times slower than PROBE_QUIET_MS a fixed piece of JavaScript runs on the page's main
+ * thread now (the median of five runs; at least 1). A slow day or a busy machine slows the main
+ * thread and SwiftShader's threads alike.
+ */
+async function cpuSlowdown(page: Page): Promise<number> {
+  const runs = await page.evaluate(() => {
+    const times: number[] = [];
+    const data = new Float64Array(1 << 16);
+    for (let run = 0; run < 5; run++) {
+      const t0 = performance.now();
+      let acc = 0;
+      for (let pass = 0; pass < 20; pass++) {
+        for (let i = 0; i < data.length; i++) {
+          data[i] = Math.sqrt(data[i]! + i) * 0.5 + Math.sin(i * 1e-3 + pass);
+          acc += data[i]!;
+        }
+      }
+      times.push(performance.now() - t0 + (acc === Number.POSITIVE_INFINITY ? 1 : 0));
+    }
+    return times.sort((a, b) => a - b);
+  });
+  return Math.max(1, runs[2]! / PROBE_QUIET_MS);
+}
 
 /** The longest long task (0 when none) of three plain redraws of the page's converged widgets. */
 async function redrawTaskMs(page: Page): Promise<number> {
@@ -44,6 +77,14 @@ async function redrawTaskMs(page: Page): Promise<number> {
   return Math.max(0, ...tasks.filter((t) => t.start >= from).map(ms));
 }
 
+/** The bar for this page now, and what set it (for the failure message). */
+async function longTaskBar(page: Page): Promise<{ bar: number; why: string; from: number }> {
+  const from = await page.evaluate(() => performance.now());
+  const slowdown = await cpuSlowdown(page);
+  const redraw = await redrawTaskMs(page);
+  const bar = Math.round(Math.max(LONG_TASK_BAR_MS * slowdown, 2 * redraw));
+  return { from, bar, why: `main thread ${slowdown.toFixed(2)}x slower than usual, a plain redraw's longest task ${redraw} ms` };
+}
 
 interface Span {
   name: string;
@@ -80,15 +121,16 @@ const describe = (t: Span, measures: Span[]) =>
 
 test.describe.configure({ mode: 'serial' });
 
-test('no task over twice the 100 ms target (or twice a plain redraw) while <pbr-ibl> precomputes, bar a first use; none for a second environment', async ({ page }) => {
+test('no task over twice the 100 ms target (or twice a plain redraw) while <pbr-ibl> precomputes, bar a first use; none for a second environment', async ({
+  page,
+}) => {
   test.setTimeout(240_000);
   await watchLongTasks(page);
   const log = captureConsole(page);
   await openIbl(page, { environment: 'studio', 'ground-truth-samples': 16 });
   await waitConverged(page);
   const first = await spans(page);
-  const redraw = await redrawTaskMs(page);
-  const bar = Math.max(LONG_TASK_BAR_MS, 2 * redraw);
+  const { bar, why } = await longTaskBar(page);
   // From the first precomputation step (the page's own start-up, module evaluation, is not precomputing).
   const from = Math.min(...first.measures.filter((m) => m.name.startsWith('pbr ')).map((m) => m.start));
   const firstUses = first.measures.filter((m) => /^pbr (compile|first draw) /.test(m.name));
@@ -97,7 +139,7 @@ test('no task over twice the 100 ms target (or twice a plain redraw) while <pbr-
   const unexplained = long.filter((t) => !firstUses.some((m) => overlaps(t, m)));
   expect(
     unexplained.map((t) => describe(t, first.measures)),
-    'long tasks without a program first use',
+    `long tasks over ${bar} ms (${why}) without a program first use`,
   ).toEqual([]);
   // The environment was decoded and summed in the worker: no decode on the page's timeline.
   expect(first.measures.filter((m) => m.name.includes('EXR decode'))).toEqual([]);
@@ -108,10 +150,12 @@ test('no task over twice the 100 ms target (or twice a plain redraw) while <pbr-
   const r = await waitConverged(page);
   expect(r.params.environment).toBe('sky');
   const second = await spans(page);
-  const longer = second.tasks.filter((t) => t.start > before && ms(t) > bar);
+  const after = await longTaskBar(page);
+  const secondBar = Math.max(bar, after.bar);
+  const longer = second.tasks.filter((t) => t.start > before && t.start < after.from && ms(t) > secondBar);
   expect(
     longer.map((t) => describe(t, second.measures)),
-    `tasks over ${bar} ms (a plain redraw's longest task: ${redraw} ms) during the second precomputation`,
+    `tasks over ${secondBar} ms (before: ${why}; after: ${after.why}) during the second precomputation`,
   ).toEqual([]);
   // The precomputation's programs were not made again (a view that scrolls into view may still warm its display mode up).
   const again = second.measures.filter((m) => m.start > before && /^pbr (compile|first draw) /.test(m.name) && !m.name.includes('display/'));
