@@ -63,6 +63,8 @@ export class GlslEditor {
           highlightSelectionMatches(),
           syntaxHighlighting(defaultHighlightStyle, { fallback: true }),
           cpp(),
+          // Wrapped lines and an editor as tall as its text: no scrolled region to reach by keyboard.
+          EditorView.lineWrapping,
           lintGutter(),
           keymap.of([...defaultKeymap, ...historyKeymap, ...searchKeymap, indentWithTab]),
           EditorView.contentAttributes.of({ 'aria-label': o.label, 'aria-describedby': o.describedBy }),

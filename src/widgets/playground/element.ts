@@ -99,8 +99,10 @@ export interface PlaygroundReadout {
   replaced: string[];
   /** What the last draw of the reader's sphere measured (null before one). */
   measures: PictureMeasures | null;
-  /** Good compiles so far (tests wait on it). */
+  /** Good compiles so far. */
   compiles: number;
+  /** Compile runs finished so far, good or not (tests wait on it). */
+  attempts: number;
 }
 
 const DIFFERENCE_SCALES = [1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.3, 1, 3, 10];
@@ -161,6 +163,7 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
     annotationProblems: [],
     replaced: [],
     compiles: 0,
+    attempts: 0,
   };
   private own: { store: ParamStore<Schema>; controls: Annotated[]; key: string } | null = null;
   private differenceScale = 0.1;
@@ -384,6 +387,7 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
       annotationProblems,
       replaced,
       compiles: this.state.compiles + (compiled ? 1 : 0),
+      attempts: this.state.attempts + 1,
       ...(compiled ? {} : { checks: this.state.checks }),
     };
     this.editor?.showProblems([...list.map((e) => ({ ...e, severity: 'error' as const })), ...warnings]);

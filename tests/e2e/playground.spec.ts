@@ -1,0 +1,269 @@
+/**
+ * <pbr-playground> as a reader uses it, in Chromium (ANGLE on SwiftShader compiles the GLSL):
+ * every compile error at its own line, the last good picture kept, an annotated uniform's slider
+ * moving the picture, an unbounded loop that cannot hang the page, the other widgets untouched by
+ * a broken text, the text kept across a reload, keyboard-only use, axe, and ten playgrounds on
+ * the page's one WebGL context.
+ */
+import { expect, type Page, test } from '@playwright/test';
+import type { PlaygroundReadout } from '../../src/widgets/playground/element.ts';
+import { canvasPixels, captureConsole, contextCounts, countContexts, expectRendered, seriousAxeViolations, waitIdle } from './helpers';
+
+const FIXTURE = '/tests/e2e/fixtures/playground.html';
+
+/** The library's D_GGX (shaders/brdf/D_GGX.glsl) line for line, for texts built from it. */
+const D_GGX_LINES = [
+  'float D_GGX(float NdotH, float NxH2, float alpha) {',
+  '  if (NdotH <= 0.0) return 0.0;',
+  '  float a = NdotH * alpha;',
+  '  float k = alpha / (NxH2 + a * a);',
+  '  return saturateMediump(k * k * INV_PI);',
+  '}',
+];
+
+async function readout(page: Page, sel = '#pg'): Promise<PlaygroundReadout> {
+  return page.evaluate((s) => JSON.parse(JSON.stringify((document.querySelector(s) as unknown as { readout: unknown }).readout)), sel);
+}
+
+/** Wait for the first compile of a playground (good or not). */
+async function firstCompile(page: Page, sel = '#pg'): Promise<PlaygroundReadout> {
+  await page.waitForFunction((s) => ((document.querySelector(s) as unknown as { readout?: PlaygroundReadout }).readout?.attempts ?? 0) > 0, sel, {
+    timeout: 60_000,
+  });
+  return readout(page, sel);
+}
+
+/** Replace the text (as a paste would) and wait for the compile it starts; its read-out. */
+async function compileText(page: Page, text: string, sel = '#pg'): Promise<PlaygroundReadout> {
+  const before = (await readout(page, sel)).attempts;
+  await page.evaluate(([s, t]) => ((document.querySelector(s!) as unknown as { source: string }).source = t!), [sel, text]);
+  await page.waitForFunction(
+    ([s, n]) => (document.querySelector(s as string) as unknown as { readout: PlaygroundReadout }).readout.attempts > (n as number),
+    [sel, before] as const,
+    { timeout: 60_000 },
+  );
+  await waitIdle(page);
+  return readout(page, sel);
+}
+
+test.describe('<pbr-playground>', () => {
+  test.beforeEach(async ({ page }) => {
+    await page.goto(FIXTURE);
+    await page.evaluate(() => localStorage.clear());
+    await page.reload();
+    const first = await firstCompile(page);
+    expect(first.compiled, JSON.stringify(first.errors)).toBe(true);
+    await waitIdle(page);
+  });
+
+  test('the starting text (the library D_GGX) draws the reference exactly, and the sphere is there', async ({ page }) => {
+    const r = await readout(page);
+    expect(r.replaced).toEqual(['D_GGX(float, float, float)']);
+    expect(r.errors).toEqual([]);
+    // Same GLSL as the library: the two float pictures agree bit for bit, no pixel NaN or negative.
+    expect(r.measures).toMatchObject({ nonFinite: 0, negative: 0, maxDifference: 0 });
+    expect(r.measures!.pixels).toBeGreaterThan(1000);
+    // Both spheres side by side fill well over a quarter of the 2:1 canvas (each about 57% of its half).
+    await expectRendered(page, '#pg');
+  });
+
+  test('errors on lines 3 and 6 are both reported, each at its line and token, inline and in the list, with hints', async ({ page }) => {
+    const text = [
+      '// two mistakes',
+      'float D_GGX(float NdotH, float NxH2, float alpha) {',
+      '  float a = NdotH * alfa;',
+      '  float k = alpha / (NxH2 + NdotH * NdotH);',
+      '  float d = k * k;',
+      '  return d * INV_PI * 2;',
+      '}',
+    ].join('\n');
+    const r = await compileText(page, text);
+    expect(r.compiled).toBe(false);
+    expect(r.errors.map((e) => e.line)).toEqual([3, 6]);
+    expect(r.errors[0]).toMatchObject({ line: 3, column: text.split('\n')[2]!.indexOf('alfa') + 1, message: expect.stringContaining('alfa') });
+    expect(r.errors[1]!.hint).toMatch(/int and float/);
+    const shadow = page.locator('#pg');
+    await expect(shadow.locator('.problem-list li')).toHaveCount(2);
+    await expect(shadow.locator('.problem-list li').first()).toContainText('Line 3:');
+    await expect(shadow.locator('.problem-list li').nth(1)).toContainText('Line 6:');
+    // Inline: one lint mark under each offending token, on the lines reported.
+    const marks = shadow.locator('.cm-lintRange-error');
+    await expect(marks).toHaveCount(2);
+    await expect(marks.first()).toHaveText('alfa');
+  });
+
+  test("a compile error keeps the last good picture and leaves the other widget's pixels unchanged, with no console error", async ({ page }) => {
+    const log = captureConsole(page);
+    const playground = await canvasPixels(page, '#pg');
+    const other = await canvasPixels(page, '#other');
+    const r = await compileText(page, [...D_GGX_LINES.slice(0, 4), '  return k * k * INV_PI', '}'].join('\n'));
+    expect(r.compiled).toBe(false);
+    expect(r.errors.length).toBeGreaterThan(0);
+    // Something else on the page redraws meanwhile: the other widget, with a new roughness, and back.
+    await page.evaluate(() => ((document.querySelector('#other') as unknown as { roughness: number }).roughness = 0.8));
+    await waitIdle(page);
+    await page.evaluate(() => ((document.querySelector('#other') as unknown as { roughness: number }).roughness = 0.4));
+    await waitIdle(page);
+    expect((await canvasPixels(page, '#other')).hash).toBe(other.hash);
+    expect((await canvasPixels(page, '#pg')).hash).toBe(playground.hash);
+    expect(log.errors).toEqual([]);
+  });
+
+  test('an annotated uniform makes a labelled slider; moving it by keyboard moves the picture away from the reference', async ({ page }) => {
+    const text = [
+      'uniform float uScale; // @slider 0 2 1 "NDF scale"',
+      ...D_GGX_LINES.slice(0, 4),
+      '  return saturateMediump(k * k * INV_PI) * uScale;',
+      '}',
+    ].join('\n');
+    const r = await compileText(page, text);
+    expect(r.compiled, JSON.stringify(r.errors)).toBe(true);
+    // At the default 1 the text computes the library's value: the same picture as the reference.
+    expect(r.measures!.maxDifference).toBe(0);
+    const before = await canvasPixels(page, '#pg');
+    const slider = page.locator('#pg').getByLabel('NDF scale');
+    await expect(slider).toHaveAttribute('type', 'range');
+    await slider.focus();
+    await page.keyboard.press('End');
+    await expect(slider).toHaveValue('2');
+    await waitIdle(page);
+    const after = await readout(page);
+    expect(after.measures!.maxDifference).toBeGreaterThan(0);
+    expect((await canvasPixels(page, '#pg')).hash).not.toBe(before.hash);
+  });
+
+  test('a bad annotation is a note at its line and makes no control', async ({ page }) => {
+    const annotated = 'uniform float uScale; // @slider 2 0 1 "Scale"';
+    const r = await compileText(page, [annotated, ...D_GGX_LINES].join('\n'));
+    expect(r.annotationProblems).toEqual([{ line: 1, column: annotated.indexOf('@') + 1, message: expect.stringMatching(/min 2 must be below max 0/) }]);
+    await expect(page.locator('#pg').locator('.own-controls')).toBeHidden();
+    await expect(page.locator('#pg').locator('.cm-lintRange-warning')).toHaveCount(1);
+  });
+
+  test('an unbounded loop is capped: the text compiles, the page stays responsive and the other widget still draws', async ({ page }) => {
+    const text = [
+      'float D_GGX(float NdotH, float NxH2, float alpha) {',
+      '  float s = 0.0;',
+      '  while (true) { s += 1e-9; }',
+      '  for (;;) { s += 1e-9; }',
+      '  float a = NdotH * alpha;',
+      '  float k = alpha / (NxH2 + a * a);',
+      '  return k * k * INV_PI + s * 0.0;',
+      '}',
+    ].join('\n');
+    const r = await compileText(page, text);
+    expect(r.compiled, JSON.stringify(r.errors)).toBe(true);
+    // The page answers, and the other widget draws a new picture when asked.
+    expect(await page.evaluate(() => 1 + 1)).toBe(2);
+    const other = await canvasPixels(page, '#other');
+    await page.evaluate(() => ((document.querySelector('#other') as unknown as { roughness: number }).roughness = 0.9));
+    await waitIdle(page);
+    expect((await canvasPixels(page, '#other')).hash).not.toBe(other.hash);
+    await expectRendered(page, '#pg');
+  });
+
+  test('NaN and negative values are counted and marked on the sphere', async ({ page }) => {
+    const nan = await compileText(
+      page,
+      ['float D_GGX(float NdotH, float NxH2, float alpha) {', '  float z = NdotH - NdotH;', '  return z / z;', '}'].join('\n'),
+    );
+    expect(nan.compiled).toBe(true);
+    // n.h > 0 over the lit part of the sphere: 0/0 there. Every surface pixel the light reaches is NaN.
+    expect(nan.measures!.nonFinite).toBeGreaterThan(nan.measures!.pixels / 4);
+    const neg = await compileText(page, ['float D_GGX(float NdotH, float NxH2, float alpha) {', '  return -1.0;', '}'].join('\n'));
+    expect(neg.measures).toMatchObject({ nonFinite: 0 });
+    expect(neg.measures!.negative).toBeGreaterThan(neg.measures!.pixels / 4);
+    await expect(page.locator('#pg').locator('.status')).toContainText('negative');
+  });
+
+  test('the text is kept across a reload; Reset brings the start back (and is kept too)', async ({ page }) => {
+    const text = [...D_GGX_LINES.slice(0, 4), '  return 2.0 * k * k * INV_PI; // kept', '}'].join('\n');
+    await compileText(page, text);
+    await page.waitForFunction(() => Object.keys(localStorage).some((k) => k.startsWith('pbr-playground:')));
+    await page.reload();
+    await firstCompile(page);
+    expect(await page.evaluate(() => (document.querySelector('#pg') as unknown as { source: string }).source)).toBe(text);
+    await page.locator('#pg').getByRole('button', { name: 'Reset to the start' }).click();
+    await expect
+      .poll(() => page.evaluate(() => (document.querySelector('#pg') as unknown as { source: string }).source))
+      .toContain('saturateMediump(k * k * INV_PI);');
+    await page.reload();
+    await firstCompile(page);
+    expect(await page.evaluate(() => (document.querySelector('#pg') as unknown as { source: string }).source)).not.toContain('// kept');
+  });
+
+  test('keyboard only: Tab into the editor, type, Tab indents, Escape then Tab leaves; the focus is visible; the diff shows changes', async ({ page }) => {
+    const diff = page.locator('#pg').getByRole('button', { name: 'Show changes from the start' });
+    await diff.focus();
+    await page.keyboard.press('Tab');
+    const inEditor = () => page.evaluate(() => document.querySelector('#pg')!.shadowRoot!.activeElement?.classList.contains('cm-content') ?? false);
+    expect(await inEditor()).toBe(true);
+    const outline = await page
+      .locator('#pg')
+      .locator('.editor')
+      .evaluate((e) => getComputedStyle(e).outlineStyle);
+    expect(outline).not.toBe('none');
+    await page.keyboard.press('Control+End');
+    await page.keyboard.type('\n// typed');
+    await page.keyboard.press('Tab');
+    expect(await inEditor()).toBe(true);
+    await page.keyboard.press('Escape');
+    await page.keyboard.press('Tab');
+    expect(await inEditor()).toBe(false);
+    expect(await page.evaluate(() => (document.querySelector('#pg') as unknown as { source: string }).source)).toMatch(/\n {2}\/\/ typed$/); // Tab indented the typed line
+    // Enter on the focused diff button: the inserted line is marked as a change.
+    await diff.focus();
+    await page.keyboard.press('Enter');
+    await expect(diff).toHaveAttribute('aria-pressed', 'true');
+    await expect(page.locator('#pg').locator('.cm-changedLine').first()).toBeVisible();
+  });
+});
+
+test('the playground page: every exercise listed, the exercise graded, passing remembered; no serious axe violation', async ({ page }) => {
+  test.setTimeout(180_000);
+  await page.goto('/playground.html?exercise=fresnel-schlick');
+  await page.evaluate(() => localStorage.clear());
+  await page.reload();
+  await expect(page.locator('.exercise-list li')).toHaveCount(6);
+  const sel = '#exercise-playground';
+  await page.locator(sel).scrollIntoViewIfNeeded();
+  await page.waitForFunction((s) => ((document.querySelector(s) as unknown as { readout: PlaygroundReadout }).readout.checks.length ?? 0) > 0, sel, {
+    timeout: 120_000,
+  });
+  const starter = await readout(page, sel);
+  expect(starter.compiled).toBe(true);
+  expect(starter.passed).toBe(false);
+  expect(starter.checks.some((c) => !c.passed)).toBe(true);
+  expect(await seriousAxeViolations(page)).toEqual([]);
+  // The exercise's own solution passes every check, and the pass is remembered after a reload.
+  const solution = await page.evaluate(async () => {
+    const m = (await import('/src/widgets/playground/exercises/index.ts' as string)) as typeof import('../../src/widgets/playground/exercises/index.ts');
+    return m.exerciseById('fresnel-schlick')!.solution;
+  });
+  await page.evaluate(([s, t]) => ((document.querySelector(s!) as unknown as { source: string }).source = t!), [sel, solution]);
+  await page.waitForFunction((s) => (document.querySelector(s) as unknown as { readout: PlaygroundReadout }).readout.passed, sel, { timeout: 120_000 });
+  await page.reload();
+  await expect(page.locator(sel).locator('.passed')).toBeVisible();
+});
+
+test('ten playgrounds share the one WebGL context, and each draws its own F90', async ({ page }) => {
+  test.setTimeout(180_000);
+  await countContexts(page);
+  await page.setViewportSize({ width: 1280, height: 900 });
+  await page.goto('/tests/e2e/fixtures/playground-ten.html');
+  for (let i = 0; i < 10; i++) {
+    await page.locator(`#p${i}`).scrollIntoViewIfNeeded();
+    const r = await firstCompile(page, `#p${i}`);
+    expect(r.compiled, `#p${i}: ${JSON.stringify(r.errors)}`).toBe(true);
+  }
+  await waitIdle(page);
+  expect((await contextCounts(page)).webgl).toBe(1);
+  // F90 = 0 and F90 = 1 give different pictures (a rim that does or does not brighten).
+  await page.locator('#p0').scrollIntoViewIfNeeded();
+  await waitIdle(page);
+  const first = await readout(page, '#p0');
+  await page.locator('#p9').scrollIntoViewIfNeeded();
+  await waitIdle(page);
+  const last = await readout(page, '#p9');
+  expect(first.measures!.maxDifference).toBeGreaterThan(last.measures!.maxDifference);
+});
