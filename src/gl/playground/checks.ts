@@ -31,7 +31,18 @@
 import type { Vec3 } from '../../brdf/index';
 import { alphaFromRoughness, G1_Smith } from '../../brdf/index';
 import type { ShaderFileSet } from '../core/shaderLoader';
-import { brdfGrid, GRID_MATERIALS, NORMAL, referenceBrdf, referenceTerms, termGrid, type GridPoint } from './check-inputs';
+import {
+  brdfGrid,
+  direction,
+  GRID_COSINES,
+  GRID_MATERIALS,
+  GRID_ROUGHNESS,
+  NORMAL,
+  referenceBrdf,
+  referenceTerms,
+  termGrid,
+  type GridPoint,
+} from './check-inputs';
 import { albedoRule, ndfNormalisationWeights, ndfRule, sinSquared, viewDirection, weakFurnaceRule, weightedSum } from './check-quadrature';
 import { composeReaderFiles, readerDiagnostics } from './compose';
 import type { BrdfSample, BrdfSampleValue, ProbeEvaluator, TermArgs, TermValues } from './probe';
@@ -90,6 +101,8 @@ export interface CheckWhere {
   metallic?: number;
   NdotH?: number;
   VdotH?: number;
+  F0?: number;
+  F90?: number;
   lobe?: Lobe;
 }
 
@@ -218,19 +231,41 @@ function fmt(x: number): string {
   return Number(x.toPrecision(3)).toString();
 }
 
+/** A cosine, with the digits that tell 0.9997 from 1 (where a GGX peak sits). */
+function fmtCosine(x: number): string {
+  return x > 0.99 && x < 1 ? String(Number(x.toFixed(5))) : fmt(x);
+}
+
 function pointWhere(p: GridPoint): CheckWhere {
   return { NdotV: p.NdotV, NdotL: p.NdotL, phi: p.phi, roughness: p.roughness };
 }
 
 function describePoint(w: CheckWhere): string {
   const parts: string[] = [];
-  if (w.NdotV !== undefined) parts.push(`n.v = ${fmt(w.NdotV)}`);
-  if (w.NdotL !== undefined) parts.push(`n.l = ${fmt(w.NdotL)}`);
-  if (w.NdotH !== undefined) parts.push(`n.h = ${fmt(w.NdotH)}`);
-  if (w.VdotH !== undefined) parts.push(`v.h = ${fmt(w.VdotH)}`);
+  if (w.NdotV !== undefined) parts.push(`n.v = ${fmtCosine(w.NdotV)}`);
+  if (w.NdotL !== undefined) parts.push(`n.l = ${fmtCosine(w.NdotL)}`);
+  if (w.NdotH !== undefined) parts.push(`n.h = ${fmtCosine(w.NdotH)}`);
+  if (w.VdotH !== undefined) parts.push(`v.h = ${fmtCosine(w.VdotH)}`);
+  if (w.F0 !== undefined) parts.push(`F0 = ${fmt(w.F0)}`);
+  if (w.F90 !== undefined) parts.push(`F90 = ${fmt(w.F90)}`);
   if (w.roughness !== undefined) parts.push(`roughness ${fmt(w.roughness)}`);
   if (w.metallic !== undefined) parts.push(`metallic ${fmt(w.metallic)}`);
   return parts.join(', ');
+}
+
+/** The arguments a term takes, as a CheckWhere: what a message about that term names. */
+function termWhere(term: TermName, x: TermArgs, roughness: number): CheckWhere {
+  switch (term) {
+    case 'D_GGX':
+      return { NdotH: x.NdotH, roughness };
+    case 'F_Schlick':
+      return { VdotH: x.VdotH, F0: x.F0, F90: x.F90 };
+    case 'F_SchlickRGB':
+      return { VdotH: x.VdotH, F0: x.F0 };
+    case 'G_SchlickGGX':
+    case 'V_SchlickGGX':
+      return { NdotV: x.NdotV, NdotL: x.NdotL, roughness };
+  }
 }
 
 /** |a - b| in units of the reference tolerance (1 = at the tolerance). */
@@ -580,6 +615,25 @@ function pointsAndSamples(points: { point: GridPoint; sample: BrdfSample }[]) {
   return { points, samples: points.map((p) => p.sample) };
 }
 
+/** n.v of the roughness-peak inputs: from 0.5 up, where a reader looks for the highlight. */
+const PEAK_NDOTV = GRID_COSINES.filter((mu) => mu >= 0.5);
+
+/**
+ * A white metal (F0 = 1, so F = 1 whatever the Fresnel term) in the mirror configuration
+ * (l the reflection of v, h = n) at every grid roughness: D V there depends on alpha alone.
+ */
+function roughnessPeak() {
+  const white = GRID_MATERIALS[3]!;
+  const points: { point: GridPoint; sample: BrdfSample }[] = [];
+  for (const roughness of GRID_ROUGHNESS)
+    for (const mu of PEAK_NDOTV) {
+      const v = direction(mu, 0);
+      const l = direction(mu, Math.PI);
+      points.push({ point: { NdotV: mu, NdotL: mu, phi: Math.PI, roughness, v, l }, sample: { material: { ...white, roughness }, n: NORMAL, v, l } });
+    }
+  return pointsAndSamples(points);
+}
+
 /** Grid points of a named input set (see ReferenceInputs), with their samples. */
 function referencePoints(inputs: ReferenceInputs): { points: { point: GridPoint; sample: BrdfSample }[]; samples: BrdfSample[] } {
   const { brdf: grid, brdfSamples } = sharedGrids();
@@ -587,8 +641,7 @@ function referencePoints(inputs: ReferenceInputs): { points: { point: GridPoint;
     case 'grid':
       return { points: grid, samples: brdfSamples };
     case 'roughness-peak':
-      // A white metal (F = 1) in the mirror configuration (h = n): D V there depends on alpha alone.
-      return pointsAndSamples(grid.filter((g) => g.sample.material.metallic === 1 && g.point.NdotV === g.point.NdotL && g.point.phi === Math.PI));
+      return roughnessPeak();
   }
 }
 
@@ -610,7 +663,7 @@ async function checkReference(evaluator: ProbeEvaluator, target: CheckTarget, in
     });
   } else {
     const grid = await evaluateTermGrid(evaluator);
-    for (const g of grid) note(g.value[target], referenceTerms(g.args)[target], { ...pointWhere(g.point), NdotH: g.args.NdotH, VdotH: g.args.VdotH }, target);
+    for (const g of grid) note(g.value[target], referenceTerms(g.args)[target], termWhere(target, g.args, g.point.roughness), target);
   }
   const what = TERM_LABEL[target];
   const name = explain ? `Matches the reference (${inputs.replace('-', ' ')})` : `Matches the reference ${what}`;

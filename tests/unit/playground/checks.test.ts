@@ -125,7 +125,9 @@ describe('lesson 11 mistakes, each caught by its own check', () => {
   };
   test('linear roughness fails the roughness check and neither Fresnel check', async () => {
     const e = withMistakes({ mistakeLinearRoughness: true });
-    expect((await run(specs.roughness, e)).passed).toBe(false);
+    const r = await run(specs.roughness, e);
+    expect(r.passed).toBe(false);
+    expect(r.where?.NdotV).toBeGreaterThanOrEqual(0.5);
     expect((await run(specs.f0, e)).passed).toBe(true);
     expect((await run(specs.grazing, e)).passed).toBe(true);
   });
@@ -136,9 +138,10 @@ describe('lesson 11 mistakes, each caught by its own check', () => {
     expect(f0.message).toMatch(/should be 0\.04 of a white metal's .* yours is 0\b/);
     expect((await run(specs.roughness, e)).passed).toBe(true);
   });
-  test('no Fresnel passes the F0 check (F = F0 head-on) and fails toward grazing', async () => {
+  test('no Fresnel passes the F0 check (F = F0 head-on) and the roughness check, and fails toward grazing', async () => {
     const e = withMistakes({ mistakeNoFresnel: true });
     expect((await run(specs.f0, e)).passed).toBe(true);
+    expect((await run(specs.roughness, e)).passed).toBe(true);
     const g = await run(specs.grazing, e);
     expect(g.passed).toBe(false);
     expect(g.message).toMatch(/yours is 0\.04/);
@@ -183,6 +186,10 @@ describe('reciprocity, finiteness, reference', () => {
     const r = await run({ kind: 'reference', target: 'D_GGX' }, textbook);
     expect(r.passed, r.message).toBe(true);
     const off = referenceEvaluator({ terms: (x, ref) => ({ ...ref, D_GGX: D_GGX(x.NdotH, x.NxH2, x.alpha * 1.01) }) });
-    expect((await run({ kind: 'reference', target: 'D_GGX' }, off)).passed).toBe(false);
+    const failed = await run({ kind: 'reference', target: 'D_GGX' }, off);
+    expect(failed.passed).toBe(false);
+    // The message names D's own arguments, n.h and the roughness, not the directions behind them.
+    expect(failed.message).toMatch(/differs from the reference at n\.h = [\d.]+, roughness [\d.]+: yours/);
+    expect(failed.message).not.toMatch(/n\.v/);
   });
 });
