@@ -41,6 +41,12 @@ export function problemRange(doc: Text, line: number, column: number): { from: n
   return { from, to: word > 0 ? from + word : Math.max(from, Math.min(l.to, from + 1)) };
 }
 
+/** Type and line height through CodeMirror's own theme, so its line measurements and the gutter agree. */
+const EDITOR_THEME = EditorView.theme({
+  '&': { fontSize: 'calc(13px * var(--_text-scale, 1))' },
+  '.cm-scroller': { fontFamily: 'ui-monospace, SFMono-Regular, Menlo, Consolas, monospace', lineHeight: '1.45' },
+});
+
 export class GlslEditor {
   readonly view: EditorView;
   private readonly diff = new Compartment();
@@ -65,6 +71,7 @@ export class GlslEditor {
           cpp(),
           // Wrapped lines and an editor as tall as its text: no scrolled region to reach by keyboard.
           EditorView.lineWrapping,
+          EDITOR_THEME,
           lintGutter(),
           keymap.of([...defaultKeymap, ...historyKeymap, ...searchKeymap, indentWithTab]),
           EditorView.contentAttributes.of({ 'aria-label': o.label, 'aria-describedby': o.describedBy }),
