@@ -81,3 +81,14 @@ test("the GPU terms of the library itself agree with the TS reference within the
     expect(Math.abs(v.F_Schlick - (0.04 + 0.96 * (1 - VdotH) ** 5))).toBeLessThan(1e-6);
   });
 });
+
+test("smith-g's second step (V from height-correlated Smith, through the library's #include) compiles and still passes", async () => {
+  const e = await page.evaluate(() => window.playgroundChecks.exercise('smith-g'));
+  const step2 = `#include "brdf/V_SmithGGXCorrelated.glsl"\n${e.solution.replace(
+    'return G_SchlickGGX(NdotV, NdotL, alpha) / (4.0 * NdotV * NdotL);',
+    'return V_SmithGGXCorrelated(NdotV, NdotL, alpha);',
+  )}`;
+  expect(step2).toContain('return V_SmithGGXCorrelated(NdotV, NdotL, alpha);');
+  const results = await page.evaluate((text) => window.playgroundChecks.run('smith-g', text), step2);
+  for (const r of results) expect(r.passed, `${r.name}: ${r.message}`).toBe(true);
+});
