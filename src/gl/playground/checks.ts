@@ -441,6 +441,17 @@ export async function furnaceAlbedos(evaluator: ProbeEvaluator, lobes: readonly 
 
 async function checkFurnace(evaluator: ProbeEvaluator, lobes: readonly Lobe[], goal: 'conserve' | 'violate'): Promise<CheckResult> {
   const albedos = await furnaceAlbedos(evaluator, lobes);
+  const name = goal === 'violate' ? 'White furnace catches the break' : 'White furnace';
+  const unweighable = albedos.find((a) => !Number.isFinite(a.E));
+  if (unweighable)
+    return {
+      name,
+      passed: false,
+      worst: Infinity,
+      tolerance: 1 + FURNACE_TOLERANCE,
+      message: `Your ${unweighable.lobe} lobe is not finite somewhere at n.v = ${fmt(unweighable.NdotV)} and roughness ${fmt(unweighable.roughness)} (NaN or infinity), so the furnace cannot weigh it: make it finite first.`,
+      where: { NdotV: unweighable.NdotV, roughness: unweighable.roughness, lobe: unweighable.lobe },
+    };
   let worst = albedos[0]!;
   for (const a of albedos) if (!(a.E <= worst.E)) worst = a;
   const plot: CheckPlot = {
@@ -455,45 +466,18 @@ async function checkFurnace(evaluator: ProbeEvaluator, lobes: readonly Lobe[], g
   const at = `at n.v = ${fmt(worst.NdotV)} and roughness ${fmt(worst.roughness)}`;
   const lobeNames = lobes.map((l) => `${l} lobe`).join(' and ');
   const excess = broken ? `your ${worst.lobe} lobe reflects ${fmt(worst.E)} times the white light that arrives ${at}${furnaceDiagnosis(worst, albedos)}` : '';
+  const common = { name, worst: worst.E, tolerance: 1 + FURNACE_TOLERANCE, where, plot };
   if (goal === 'violate')
     return broken
-      ? {
-          name: 'White furnace catches the break',
-          passed: true,
-          worst: worst.E,
-          tolerance: 1 + FURNACE_TOLERANCE,
-          message: `Caught: ${excess}. No real surface can do that.`,
-          where,
-          plot,
-        }
+      ? { ...common, passed: true, message: `Caught: ${excess}. No real surface can do that.` }
       : {
-          name: 'White furnace catches the break',
+          ...common,
           passed: false,
-          worst: worst.E,
-          tolerance: 1 + FURNACE_TOLERANCE,
           message: `Not broken yet: the ${lobeNames} reflect at most ${fmt(worst.E)} of the light that arrives (${at}). Make one reflect more than 1.`,
-          where,
-          plot,
         };
-  if (!broken)
-    return {
-      name: 'White furnace',
-      passed: true,
-      worst: worst.E,
-      tolerance: 1 + FURNACE_TOLERANCE,
-      message: `The ${lobeNames} reflect at most ${fmt(worst.E)} of the white light that arrives (${at}): energy is conserved.`,
-      where,
-      plot,
-    };
-  return {
-    name: 'White furnace',
-    passed: false,
-    worst: worst.E,
-    tolerance: 1 + FURNACE_TOLERANCE,
-    message: `Energy from nowhere: ${excess}.`,
-    where,
-    plot,
-  };
+  return broken
+    ? { ...common, passed: false, message: `Energy from nowhere: ${excess}.` }
+    : { ...common, passed: true, message: `The ${lobeNames} reflect at most ${fmt(worst.E)} of the white light that arrives (${at}): energy is conserved.` };
 }
 
 /** A guess at the cause of a lobe's excess, from the shape of its albedo. */

@@ -38,7 +38,7 @@ import { Lobe3dView, key3dCss, type Lobe3dState } from './view3d';
 import STYLES from './styles.css?inline';
 import { setHtml } from '../base/html';
 import { combinedSvg, rasterizeSvg, plotSvgs, type WidgetExports } from '../base/exports';
-import { DEFAULT_CAMERA } from '../../gl/lobe3d/scene';
+import { DEFAULT_CAMERA } from '../../gl/lobe3d/constants';
 import type { LinkValue } from '../../state/link';
 
 export type { LobeElementReadout } from './readout';

@@ -109,6 +109,15 @@ describe('white furnace', () => {
     expect(r.message).toMatch(/toward grazing/);
   });
 
+  test('a NaN lobe is not weighed: the furnace fails, also when the exercise asks for a break', async () => {
+    const nan = referenceEvaluator({ brdf: (s, ref) => (s.v[2] < 0.2 ? { ...ref, diffuse: [Number.NaN, 0, 0] } : ref) });
+    for (const goal of ['conserve', 'violate'] as const) {
+      const r = await run({ kind: 'furnace', lobes: ['diffuse', 'specular'], goal }, nan);
+      expect(r.passed).toBe(false);
+      expect(r.message).toMatch(/diffuse lobe is not finite somewhere at n\.v = 0\.1/);
+    }
+  });
+
   test("'violate' passes only when a lobe exceeds 1", async () => {
     const twice = referenceEvaluator({ brdf: (_s, ref) => ({ ...ref, specular: scaled(ref.specular, 2) }) });
     const r = await run({ kind: 'furnace', lobes: ['diffuse', 'specular'], goal: 'violate' }, twice);
