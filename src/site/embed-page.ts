@@ -4,9 +4,9 @@
  * (./embed-bridge.ts) and an "Open in PBR Lab" link that carries its state back to its page.
  */
 import './embed.css';
-import '../widgets/index';
+import { WIDGET_TAGS, isKnownWidgetTag, loadWidget } from '../widgets/on-demand';
 import { decodeLink, encodeLink, type LinkEntry } from '../state/link';
-import { isWidgetTag, widgetState, widgetTagList, type LinkableWidget } from '../widgets/base/page-state';
+import { widgetState, type LinkableWidget } from '../widgets/base/page-state';
 import { setShareLinks } from '../widgets/base/share';
 import type { PbrElement } from '../widgets/base/element';
 import type { Schema } from '../state/schema';
@@ -56,16 +56,18 @@ function say(main: HTMLElement, messages: readonly string[]): void {
   if (messages.length) main.prepend(box);
 }
 
-function start(): void {
+async function start(): Promise<void> {
   const main = document.getElementById('main')!;
   const root = new URL('.', location.href);
   const params = readEmbedParams(location.hash);
   const messages: string[] = [];
   let tag = params.tag;
-  if (!isWidgetTag(tag)) {
-    messages.push(`${clip(tag)} is not a PBR Lab widget (${widgetTagList().join(', ')}); showing <${DEFAULT_TAG}>.`);
+  if (!isKnownWidgetTag(tag)) {
+    messages.push(`${clip(tag)} is not a PBR Lab widget (${WIDGET_TAGS.join(', ')}); showing <${DEFAULT_TAG}>.`);
     tag = DEFAULT_TAG;
   }
+  // Defined before it is made, so the link's state goes to the widget's own properties.
+  await loadWidget(tag);
   const el = document.createElement(tag) as PbrElement<Schema> & LinkableWidget;
   let entry: LinkEntry | undefined;
   if (params.state !== null) {
@@ -92,4 +94,4 @@ function start(): void {
   installBridge(el, params.origins);
 }
 
-start();
+void start();

@@ -8,9 +8,6 @@
  * sub-path of a course server), so the worker's URL is found from this module's own, which is
  * always in the build's assets/ folder one level below the site root; its scope is then the
  * folder it sits in, the site root, whatever path that has.
- *
- * The page entries import it just before '../widgets/index': the chunk the pages share is named
- * after its last module, and should stay widgets-*.js.
  */
 
 /** The site root of the built site: this module is bundled into `<root>/assets/*.js`. */

@@ -7,7 +7,6 @@
  * (src/site/offline.ts, vite.config.ts), so this spec builds the site itself (when its copy is
  * older than the sources) and serves it with node:http; the suite's dev server has none.
  */
-import { execFileSync } from 'node:child_process';
 import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { createServer, type Server } from 'node:http';
 import type { AddressInfo } from 'node:net';
@@ -15,34 +14,10 @@ import path from 'node:path';
 import { expect, test, type Page } from '@playwright/test';
 import { captureConsole, expectRendered, waitIdle } from './helpers';
 
-const ROOT = path.resolve(import.meta.dirname, '../..');
-/** Not dist/: the suite's other specs build dist/widgets there, and `npm run build` empties it. */
-const SITE = path.join(ROOT, 'node_modules/.cache/pbr-offline-site');
+import { SITE, buildSite } from '../support/siteBuild';
 const SUB_PATH = '/usb/pbr-lab/';
 const LESSON = 'lessons/03-microfacets-and-d.html';
 const IBL_LESSON = 'lessons/09-image-based-lighting.html';
-
-/** Newest modification time of the files under `p` (a file or a folder), in ms. */
-function newest(p: string): number {
-  if (!existsSync(p)) return 0;
-  if (statSync(p).isFile()) return statSync(p).mtimeMs;
-  return readdirSync(p, { recursive: true, withFileTypes: true })
-    .filter((e) => e.isFile())
-    .reduce((t, e) => Math.max(t, statSync(path.join(e.parentPath, e.name)).mtimeMs), 0);
-}
-
-/** Everything the site build reads. */
-const SOURCES = ['src', 'shaders', 'lessons', 'public', 'index.html', 'embed.html', 'vite.config.ts', 'package-lock.json'];
-
-/** Build the site into SITE unless the copy there is newer than every source (a build takes ~20 s here). */
-function buildSite(): void {
-  const stamp = path.join(SITE, 'sw.js');
-  if (existsSync(stamp) && statSync(stamp).mtimeMs > Math.max(...SOURCES.map((s) => newest(path.join(ROOT, s))))) return;
-  execFileSync(process.execPath, [path.join(ROOT, 'node_modules/vite/bin/vite.js'), 'build', '--outDir', SITE, '--emptyOutDir'], {
-    cwd: ROOT,
-    stdio: 'inherit',
-  });
-}
 
 const TYPES: Record<string, string> = {
   '.html': 'text/html; charset=utf-8',
@@ -113,7 +88,7 @@ function siteFiles(): string[] {
  * keeps those with the registration), the teacher's note, and KaTeX's woff and ttf fallbacks
  * (every browser with service workers loads the woff2 that comes first in each @font-face).
  */
-const NOT_PRECACHED = /^(sw\.js|workbox-[\w-]+\.js|HOW-TO-OPEN\.txt|assets\/KaTeX_[\w-]+\.(woff|ttf))$/;
+const NOT_PRECACHED = /^(sw\.js|workbox-[\w-]+\.js|HOW-TO-OPEN\.txt|assets\/KaTeX_[\w-]+\.(woff|ttf)|\.vite\/manifest\.json)$/;
 
 /** Wait until the service worker controls the page: installed, its precache filled, activated and claimed. */
 async function waitControlled(page: Page): Promise<string> {
@@ -161,8 +136,8 @@ test.describe('offline', () => {
 
   test('the service worker precaches every page, script, stylesheet, font and environment of the build', () => {
     const files = siteFiles();
-    // The IBL lesson's environments (JS chunks its worker imports) and the worker itself are files of the build...
-    expect(files.filter((f) => /^assets\/(studio|sky|night)\.exr-[\w-]+\.js$/.test(f))).toHaveLength(3);
+    // The IBL lesson's environments (binary files its worker fetches) and the worker itself are files of the build...
+    expect(files.filter((f) => /^assets\/(studio|sky|night)-[\w-]+\.exr$/.test(f))).toHaveLength(3);
     expect(files.some((f) => /^assets\/environment\.worker-[\w-]+\.js$/.test(f))).toBe(true);
     // ...and so is every lesson: the list must hold all of them, whatever Workbox's size limit would skip.
     expect(precacheList().sort()).toEqual(files.filter((f) => !NOT_PRECACHED.test(f)).sort());

@@ -3,7 +3,8 @@ import { ENERGY_LUT_SIZE, ENERGY_U_WARP, MIN_ROUGHNESS } from '../constants';
 import { alphaFromRoughness } from '../roughness';
 import { nodeAxis } from './lutCoords';
 import { splitSumQuadrature } from './splitSum';
-import precomputed from '../data/energyTables.json' with { type: 'json' };
+import { ENERGY_TABLES } from '../data/energyTables';
+import { bytesOfBase64, bytesToWords, rowSums, wordValues } from '../data/unorm16';
 
 /**
  * The directional-albedo table E(n.v, roughness) (F = 1, single scattering) used by the
@@ -32,8 +33,9 @@ const tables = new Map<string, EnergyTable>();
 
 /**
  * The energy table for a geometry model, cached. The default size is read from
- * src/brdf/data/energyTables.json (tests/unit/brdf/energyData.test.ts holds it equal to
- * buildEnergyTable; `npm run gen:tables` rewrites it), since building it takes seconds.
+ * src/brdf/data/energyTables.ts (unorm16 words, 7.6e-6 at most from the quadrature:
+ * tests/unit/brdf/energyData.test.ts holds it to buildEnergyTable; `npm run gen:tables`
+ * rewrites it), since building it takes seconds.
  */
 export function energyTable(geometry: GeometryModel, size = ENERGY_LUT_SIZE): EnergyTable {
   const key = `${geometry}/${size}`;
@@ -45,19 +47,17 @@ export function energyTable(geometry: GeometryModel, size = ENERGY_LUT_SIZE): En
   return table;
 }
 
-interface EnergyTableData {
-  size: number;
-  uWarp: number;
-  minRoughness: number;
-  tables: Record<string, number[]>;
-}
+/** The shipped tables' words decoded once, all geometry models (ENERGY_TABLES.models order). */
+let shippedValues: Float64Array | null = null;
 
 function precomputedTable(geometry: GeometryModel, size: number): EnergyTable | null {
-  const data = precomputed as EnergyTableData;
-  const values = data.tables[geometry];
+  const data = ENERGY_TABLES;
+  const index = data.models.indexOf(geometry);
   // A table generated for other axes is stale: build instead of reading wrong numbers.
-  if (data.size !== size || data.uWarp !== ENERGY_U_WARP || data.minRoughness !== MIN_ROUGHNESS || !values) return null;
-  return { size, geometry, E: Float64Array.from(values) };
+  if (data.size !== size || data.uWarp !== ENERGY_U_WARP || data.minRoughness !== MIN_ROUGHNESS || index < 0) return null;
+  shippedValues ??= wordValues(rowSums(bytesToWords(bytesOfBase64(data.unorm16)), size));
+  const n = size * size;
+  return { size, geometry, E: shippedValues.slice(index * n, (index + 1) * n) };
 }
 
 /** The warped n.v coordinate of the table, u = mu (1 + w) / (mu + w), w = ENERGY_U_WARP alpha. */

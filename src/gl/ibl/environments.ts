@@ -23,20 +23,21 @@ import { environmentInfo, type EnvironmentId } from './environmentList';
 
 export { ENVIRONMENTS, ENVIRONMENT_IDS, environmentInfo, type EnvironmentId, type EnvironmentInfo } from './environmentList';
 
-/** Each EXR as a dynamic import (its own chunk), giving the module's data URL. */
+/**
+ * Each EXR's URL, from a dynamic import: in the site's build a binary file of the build
+ * (vite.config.ts's exrFiles turns each @pmndrs/assets module into the file it encodes), in the
+ * widget bundle and the dev server the package's module, a base64 data URL. Either is fetched.
+ */
 const EXR_MODULES: Readonly<Record<'studio' | 'sky' | 'night', () => Promise<string>>> = {
   studio: () => import('@pmndrs/assets/hdri/studio.exr').then((m) => m.default),
   sky: () => import('@pmndrs/assets/hdri/sky.exr').then((m) => m.default),
   night: () => import('@pmndrs/assets/hdri/night.exr').then((m) => m.default),
 };
 
-function dataUrlBytes(url: string): ArrayBuffer {
-  const comma = url.indexOf(',');
-  if (!url.startsWith('data:') || comma < 0 || !url.slice(0, comma).endsWith(';base64')) throw new Error('expected a base64 data URL');
-  const binary = atob(url.slice(comma + 1));
-  const bytes = new Uint8Array(binary.length);
-  for (let i = 0; i < binary.length; i++) bytes[i] = binary.charCodeAt(i);
-  return bytes.buffer;
+async function fetchBytes(url: string): Promise<ArrayBuffer> {
+  const response = await fetch(url);
+  if (!response.ok) throw new Error(`could not load ${url}: ${response.status} ${response.statusText}`);
+  return response.arrayBuffer();
 }
 
 /**
@@ -157,9 +158,9 @@ async function generate(id: EnvironmentId): Promise<EquirectImage> {
     case 'texel':
       return singleTexelImage();
     default: {
-      const url = await EXR_MODULES[id]();
+      const bytes = await fetchBytes(await EXR_MODULES[id]());
       const t0 = performance.now();
-      const image = decodeExr(dataUrlBytes(url));
+      const image = decodeExr(bytes);
       markStage(`ibl/${id} EXR decode`, t0);
       return image;
     }

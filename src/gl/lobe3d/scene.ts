@@ -11,7 +11,8 @@ import * as THREE from 'three';
 import type { Vec3 } from '../../brdf';
 import type { LobeMesh } from '../../plots/lobe3d';
 import { BACKGROUND, directionFromAngles } from '../material/view';
-import { VIRIDIS, sampleColorMap } from '../../color/colorMaps';
+import { sampleColorMap } from '../../color/colorMaps';
+import { ARROW_COLOURS, DEFAULT_CAMERA, SURFACE_COLOR_MAP } from './constants';
 
 export const LOBE_CAMERA_DISTANCE = 3.4;
 export const LOBE_FOV_DEG = 32;
@@ -19,17 +20,10 @@ export const LOBE_FOV_DEG = 32;
 const TARGET = new THREE.Vector3(0, 0.35, 0);
 /** Length of the n, v and mirror arrows (the lobe's largest radius is 1). */
 const ARROW_LENGTH = 1.2;
-/** The arrows' colours (the 3D view's key shows the same). */
-export const ARROW_COLOURS = { normal: 0xffffff, view: 0x56b4e9, mirror: 0xe69f00 } as const;
-/** The surface's colour map, low to high BRDF value. */
-export const SURFACE_COLOR_MAP = VIRIDIS;
 
 function toThree(d: Vec3): THREE.Vector3 {
   return new THREE.Vector3(d[0], d[2], -d[1]);
 }
-
-/** The camera when nothing turned it: azimuth and elevation, degrees. */
-export const DEFAULT_CAMERA: readonly [number, number] = [-30, 25];
 
 export class Lobe3dScene {
   readonly scene = new THREE.Scene();

@@ -32,7 +32,7 @@ import { createTools } from './share';
 import type { WidgetExports } from './exports';
 import { unknownAttributeMessage, unknownAttributes } from './attributes';
 import { renderMessageBox, type MessageAction } from './messages';
-import { getPageRenderer, type ContextState } from '../../gl/core/renderer';
+import type { ContextState } from '../../gl/core/renderer';
 import { attributeText } from '../../format';
 import { setHtml } from './html';
 
@@ -265,7 +265,7 @@ export abstract class PbrElement<S extends Schema> extends ReactiveElement {
   /** The page's WebGL context was lost, gave up coming back, or works again (./renderer.ts tells). */
   contextStateChanged(state: ContextState): void {
     const message = CONTEXT_MESSAGES[state];
-    this.messageAction = state === 'gone' && message ? { message, label: 'Start the graphics again', run: () => getPageRenderer().retry() } : null;
+    this.messageAction = state === 'gone' && message ? { message, label: 'Start the graphics again', run: retryContext } : null;
     // Not setMessage: the page renderer warns once for the page, not once per widget.
     if (message) this.ownMessages.set(CONTEXT_KEY, message);
     else this.ownMessages.delete(CONTEXT_KEY);
@@ -343,6 +343,15 @@ const CONTEXT_MESSAGES: Readonly<Record<ContextState, string | null>> = {
   gone: 'The graphics context was lost and has not come back.',
   unavailable: 'This picture needs WebGL2, which this browser has switched off or does not offer; the numbers and plots still work.',
 };
+
+/**
+ * Start the page's graphics again (a new context). Imported when asked for: the page renderer
+ * (three.js) is already loaded whenever a widget can say its context is gone, and a page of
+ * plots alone never loads it.
+ */
+function retryContext(): void {
+  void import('../../gl/core/renderer').then((m) => m.getPageRenderer().retry());
+}
 
 const templates = new WeakMap<object, HTMLTemplateElement>();
 

@@ -6,17 +6,12 @@
 import type { ReactiveController, ReactiveControllerHost } from '@lit/reactive-element';
 import type * as THREE from 'three';
 import { getPageRenderer, type ClientHandle, type ContextState, type RenderClient } from '../../gl/core/renderer';
+import { RELEASE_DELAY_MS } from './release';
 
 /** A host that tells its reader about the shared context (PbrElement does). */
 interface ContextAware {
   contextStateChanged?(state: ContextState): void;
 }
-
-/**
- * How long a removed widget keeps its GPU resources: a move (removed, then added elsewhere in
- * the same task or soon after) keeps them; a widget that stays removed gives them back.
- */
-export const RELEASE_DELAY_MS = 1000;
 
 export interface RendererHandleOptions {
   /** Runs after a lost context comes back (float targets lose their contents: progressive work starts again). */

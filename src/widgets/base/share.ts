@@ -5,7 +5,6 @@
  * business: a page of the PBR Lab site installs a ShareLinks (src/site/share-links.ts); on an
  * author's own page there is none, and the dialog offers the element snippet alone.
  */
-import { encode } from 'uqr';
 import type { LinkEntry } from '../../state/link';
 import type { Schema } from '../../state/schema';
 import { escapeHtml } from '../../format';
@@ -201,28 +200,33 @@ async function copyText(field: HTMLInputElement | HTMLTextAreaElement, status: H
   }
 }
 
-/** The link as a QR code: SVG, one path of dark modules, crisp at any size. */
+/**
+ * The link as a QR code: SVG, one path of dark modules, crisp at any size. The encoder (uqr) is
+ * imported when a Share dialog first opens, not with every page.
+ */
 function qrFigure(text: string): HTMLElement {
-  const qr = encode(text, { ecc: 'L', boostEcc: true, border: QR_QUIET_ZONE });
   const ns = 'http://www.w3.org/2000/svg';
   const svg = document.createElementNS(ns, 'svg');
-  svg.setAttribute('viewBox', `0 0 ${qr.size} ${qr.size}`);
   svg.setAttribute('shape-rendering', 'crispEdges');
   svg.setAttribute('role', 'img');
   svg.setAttribute('aria-label', 'QR code of the link');
-  const bg = document.createElementNS(ns, 'rect');
-  bg.setAttribute('width', String(qr.size));
-  bg.setAttribute('height', String(qr.size));
-  bg.setAttribute('fill', '#fff');
-  const path = document.createElementNS(ns, 'path');
-  path.setAttribute('d', qrPath(qr.data));
-  path.setAttribute('fill', '#000');
-  svg.append(bg, path);
   const figure = document.createElement('figure');
   figure.className = 'share-qr';
   const caption = document.createElement('figcaption');
-  caption.textContent = `Scan to open (${text.length} characters, QR version ${qr.version}).`;
   figure.append(svg, caption);
+  void import('uqr').then(({ encode }) => {
+    const qr = encode(text, { ecc: 'L', boostEcc: true, border: QR_QUIET_ZONE });
+    svg.setAttribute('viewBox', `0 0 ${qr.size} ${qr.size}`);
+    const bg = document.createElementNS(ns, 'rect');
+    bg.setAttribute('width', String(qr.size));
+    bg.setAttribute('height', String(qr.size));
+    bg.setAttribute('fill', '#fff');
+    const path = document.createElementNS(ns, 'path');
+    path.setAttribute('d', qrPath(qr.data));
+    path.setAttribute('fill', '#000');
+    svg.append(bg, path);
+    caption.textContent = `Scan to open (${text.length} characters, QR version ${qr.version}).`;
+  });
   return figure;
 }
 

@@ -7,12 +7,15 @@
  * lobe makes no WebGL context), so it keeps its own registration rather than the base's
  * RendererHandle, which follows the element's connection; like RendererHandle, it tells its
  * element about the shared context while registered (the lost-context message and its retry).
+ * Its GL part (the page renderer, three.js, the scene) is imported when it is first shown, so a
+ * page of 2D lobes loads no three.js.
  */
 import type { ChangeSource } from '../../state/schema';
 import type { WebGLRenderer } from 'three';
-import { getPageRenderer, type ClientHandle, type ContextState, type RenderClient } from '../../gl/core/renderer';
-import { RELEASE_DELAY_MS } from '../base/renderer';
-import { ARROW_COLOURS, DEFAULT_CAMERA, Lobe3dScene, SURFACE_COLOR_MAP } from '../../gl/lobe3d/scene';
+import type { ClientHandle, ContextState, PageRenderer, RenderClient } from '../../gl/core/renderer';
+import type { Lobe3dScene } from '../../gl/lobe3d/scene';
+import { RELEASE_DELAY_MS } from '../base/release';
+import { ARROW_COLOURS, DEFAULT_CAMERA, SURFACE_COLOR_MAP } from '../../gl/lobe3d/constants';
 import { colorMapCss } from '../../color/colorMaps';
 import { buildLobeMesh, signedIncidenceAngle, type LobeMesh } from '../../plots/lobe3d';
 import { RAD_TO_DEG, type LobePlot } from '../../plots/lobe-plot';
@@ -43,6 +46,19 @@ export interface Lobe3dOwner {
   cameraChanged(camera: readonly [number, number], source: ChangeSource): void;
 }
 
+/** The view's GL part, loaded the first time a 3D view is shown (one import per page). */
+interface LobeGl {
+  readonly page: PageRenderer;
+  readonly scene: Lobe3dScene;
+}
+
+let glModules: Promise<[typeof import('../../gl/core/renderer'), typeof import('../../gl/lobe3d/scene')]> | null = null;
+
+function loadGl(): Promise<LobeGl> {
+  glModules ??= Promise.all([import('../../gl/core/renderer'), import('../../gl/lobe3d/scene')]);
+  return glModules.then(([renderer, scene]) => ({ page: renderer.getPageRenderer(), scene: new scene.Lobe3dScene() }));
+}
+
 /** Wrap an angle in degrees into [-180, 180). */
 function wrapAzimuth(deg: number): number {
   return ((((deg + 180) % 360) + 360) % 360) - 180;
@@ -52,7 +68,9 @@ export class Lobe3dView implements LobeView, RenderClient, OrbitTarget {
   readonly canvas: HTMLCanvasElement;
   /** Key in the page renderer's stats: the element's renderId and "-3d" (set when shown). */
   renderId = '';
-  private readonly scene = new Lobe3dScene();
+  private gl: LobeGl | null = null;
+  private glLoading = false;
+  private enabled = false;
   private handle: ClientHandle | null = null;
   private mesh: LobeMesh | null = null;
   private key = '';
@@ -78,17 +96,24 @@ export class Lobe3dView implements LobeView, RenderClient, OrbitTarget {
    * if still hidden, the scene gives its GPU buffers back).
    */
   setEnabled(on: boolean): void {
+    this.enabled = on;
     this.host.hidden = !on;
     clearTimeout(this.releaseTimer);
+    if (on && !this.gl) {
+      this.loadGl();
+      return;
+    }
+    const gl = this.gl;
+    if (!gl) return;
     if (!on) {
       this.releaseTimer = setTimeout(() => {
-        this.scene.dispose();
-        getPageRenderer().forget(this.renderId);
+        gl.scene.dispose();
+        gl.page.forget(this.renderId);
       }, RELEASE_DELAY_MS);
     }
     if (on && !this.handle) {
       this.renderId = `${this.owner.renderId}-3d`;
-      this.handle = getPageRenderer().register(this);
+      this.handle = gl.page.register(this);
       this.followContext(true);
       if (this.last) this.render(this.last.plot, this.last.state);
       this.handle.invalidate();
@@ -99,6 +124,17 @@ export class Lobe3dView implements LobeView, RenderClient, OrbitTarget {
     }
   }
 
+  /** Import the GL part (once), then show the view if it is still to be shown. */
+  private loadGl(): void {
+    if (this.glLoading) return;
+    this.glLoading = true;
+    void loadGl().then((gl) => {
+      gl.scene.setCamera(this.azimuth, this.elevation);
+      this.gl = gl;
+      if (this.enabled) this.setEnabled(true);
+    });
+  }
+
   /**
    * While shown, tell the owner the shared context's state, now and at each change; hidden, the
    * view uses no GL, so 'ok' (a 2D-only lobe has nothing to say about the context).
@@ -106,7 +142,7 @@ export class Lobe3dView implements LobeView, RenderClient, OrbitTarget {
   private followContext(on: boolean): void {
     this.unlistenContext?.();
     this.unlistenContext = null;
-    const page = getPageRenderer();
+    const page = this.gl!.page;
     const tell = (state: ContextState) => this.owner.contextStateChanged(state);
     if (on) this.unlistenContext = page.onContextState(tell);
     tell(on ? page.context : 'ok');
@@ -120,7 +156,7 @@ export class Lobe3dView implements LobeView, RenderClient, OrbitTarget {
     if (key === this.key) return;
     this.key = key;
     this.mesh = buildLobeMesh(p, state.scale);
-    this.scene.setMesh(this.mesh);
+    this.gl!.scene.setMesh(this.mesh);
     this.rebuilds++;
     this.describe();
     this.handle.invalidate();
@@ -128,7 +164,7 @@ export class Lobe3dView implements LobeView, RenderClient, OrbitTarget {
 
   /** RenderClient: draw with the shared renderer (called by src/gl/core/renderer.ts). */
   draw(renderer: WebGLRenderer, width: number, height: number): void {
-    this.scene.draw(renderer, width, height);
+    this.gl!.scene.draw(renderer, width, height);
   }
 
   state(): Lobe3dState | null {
@@ -169,7 +205,7 @@ export class Lobe3dView implements LobeView, RenderClient, OrbitTarget {
     if (az === this.azimuth && el === this.elevation) return;
     this.azimuth = az;
     this.elevation = el;
-    this.scene.setCamera(az, el);
+    this.gl?.scene.setCamera(az, el);
     this.describe();
     this.handle?.invalidate();
     this.owner.cameraChanged([az, el], source);
