@@ -98,11 +98,13 @@ export function selectControls<S extends Schema>(
   const tokens = raw === null || raw === undefined ? [...defaults] : raw.split(/[\s,]+/).filter(Boolean);
   const names = new Set<keyof S & string>();
   const unknown: string[] = [];
-  for (const tok of tokens) {
+  for (const token of tokens) {
+    // A parameter by its attribute name (light-azimuth) or its property name (lightAzimuth).
+    const tok = token.replace(/-([a-z0-9])/g, (_, c: string) => c.toUpperCase());
     const group = Object.hasOwn(groups, tok) ? groups[tok] : undefined;
     if (group) for (const n of group) names.add(n);
     else if (Object.hasOwn(schema, tok)) names.add(tok as keyof S & string);
-    else if (tok !== 'none') unknown.push(tok);
+    else if (tok !== 'none') unknown.push(token);
   }
   const message = unknown.length ? `controls="${raw}": ${unknown.join(', ')} is not a control group or parameter; ignored.` : null;
   return { names, message };
@@ -144,4 +146,49 @@ export function fieldset(legendText: string, children: HTMLElement[]): HTMLField
   legend.textContent = legendText;
   fs.append(legend, ...children);
   return fs;
+}
+
+/**
+ * The panel a lesson chose, and every other control behind a "More controls" button: the
+ * `selected` parameters' fieldsets first, then a button (aria-expanded, aria-controls) that shows
+ * or hides the rest. Every control, shown or not, is kept in `into` so a change from elsewhere
+ * syncs it. Without a rest there is no button.
+ */
+export function buildPanelWithMore<S extends Schema>(
+  store: ParamStore<S>,
+  groups: ControlGroups<S>,
+  labels: Readonly<Record<string, string>>,
+  selected: ReadonlySet<keyof S & string>,
+  into: Map<keyof S & string, Control>,
+  idPrefix = 'c',
+): HTMLElement[] {
+  const rest = new Set(Object.values(groups).flatMap((names) => names.filter((n) => !selected.has(n))));
+  const shown = buildControlPanel(store, groups, labels, selected, into, idPrefix);
+  const more = new Map<keyof S & string, Control>();
+  const hidden = buildControlPanel(store, groups, labels, rest, more, idPrefix);
+  for (const [name, control] of more) into.set(name, control);
+  return hidden.length ? [...shown, ...moreDisclosure(hidden, `${idPrefix}-more`, rest.size)] : shown;
+}
+
+/** A "More controls (n)" toggle button and the box it opens (hidden until pressed). */
+export function moreDisclosure(content: HTMLElement[], id: string, count: number): [HTMLButtonElement, HTMLDivElement] {
+  const box = document.createElement('div');
+  box.className = 'more-controls';
+  box.id = id;
+  box.hidden = true;
+  box.append(...content);
+  const button = document.createElement('button');
+  button.type = 'button';
+  button.className = 'more-toggle';
+  button.setAttribute('aria-expanded', 'false');
+  button.setAttribute('aria-controls', id);
+  const label = (open: boolean) => `${open ? 'Fewer' : 'More'} controls (${count})`;
+  button.textContent = label(false);
+  button.addEventListener('click', () => {
+    const open = box.hidden !== false;
+    box.hidden = !open;
+    button.setAttribute('aria-expanded', String(open));
+    button.textContent = label(open);
+  });
+  return [button, box];
 }

@@ -15,9 +15,10 @@
  * computed (E_avg takes ~1e5 BRDF integrals, done in slices: ./curves.ts).
  */
 import { ENERGY_SCHEMA, type EnergyParamName, type EnergySchema, type EnergyValues } from '../../state/energy';
+import type { PropertyValues } from '@lit/reactive-element';
 import type { ParamChange } from '../../state/schema';
 import { PbrElement, defineWidget } from '../base/element';
-import { buildControlPanel, type Control } from '../base/controls';
+import { buildPanelWithMore, selectControls, type Control } from '../base/controls';
 import { PLOT_STYLES, WIDGET_STYLES } from '../base/styles';
 import { ALBEDO_VIEW } from './albedo-view';
 import { AVERAGE_VIEW } from './average-view';
@@ -45,7 +46,7 @@ const ID_PREFIX = 'energy';
 export class PbrEnergy extends PbrElement<EnergySchema> {
   static override schema = ENERGY_SCHEMA;
   /** `compact`: the plots alone, no panel (plots.css hides it). */
-  static override commonAttributes = ['compact'] as const;
+  static override commonAttributes = ['compact', 'controls'] as const;
   static override template = ENERGY_TEMPLATE;
   /** The shared rules, then the plot widgets' plots.css (the order the pixels were made with). */
   static override styles = [WIDGET_STYLES, PLOT_STYLES];
@@ -68,8 +69,7 @@ export class PbrEnergy extends PbrElement<EnergySchema> {
       albedo: new EnergyPanel(host, `${ID_PREFIX}-albedo`, ALBEDO_VIEW),
       average: new EnergyPanel(host, `${ID_PREFIX}-average`, AVERAGE_VIEW),
     };
-    const all = new Set(CONTROL_GROUPS.plot);
-    q('.controls').replaceChildren(...buildControlPanel(this.store, CONTROL_GROUPS, GROUP_LABELS, all, this.controlsShown, ID_PREFIX));
+    this.buildControls();
     q('.legend').replaceChildren(...legendItems());
   }
 
@@ -125,6 +125,19 @@ export class PbrEnergy extends PbrElement<EnergySchema> {
       complete: this.curves.isComplete(p),
       messages: this.messages,
     };
+  }
+
+  protected override updated(changed: PropertyValues<this>): void {
+    super.updated(changed);
+    if (changed.has('controls')) this.buildControls();
+  }
+
+  /** The panel: what `controls` chooses (all of it without the attribute), the rest behind "More controls". */
+  private buildControls(): void {
+    const selection = selectControls(this.getAttribute('controls'), CONTROL_GROUPS, ENERGY_SCHEMA, Object.keys(CONTROL_GROUPS));
+    this.setMessage('controls', selection.message);
+    const panel = buildPanelWithMore(this.store, CONTROL_GROUPS, GROUP_LABELS, selection.names, this.controlsShown, ID_PREFIX);
+    this.root.querySelector('.controls')!.replaceChildren(...panel);
   }
 
   protected paramChanged({ name }: ParamChange): void {

@@ -27,10 +27,10 @@
 import type { PropertyValues } from '@lit/reactive-element';
 import type { ChangeScope } from '../../gl/ibl/engine';
 import { PRESENT_INTERVAL_MS } from '../../gl/core/gpuSteps';
-import { IBL_SCHEMA, type IblParamName, type IblParams, type IblSchema } from '../../state/ibl';
+import { IBL_CONTROL_GROUPS, IBL_SCHEMA, type IblParamName, type IblParams, type IblSchema } from '../../state/ibl';
 import type { ParamChange } from '../../state/schema';
 import { PbrElement, defineWidget } from '../base/element';
-import type { Control } from '../base/controls';
+import { selectControls, type Control } from '../base/controls';
 import { widgetStyles } from '../base/styles';
 import { copyCanvas, type WidgetExports } from '../base/exports';
 import { toCsv } from '../../plots/csv';
@@ -61,7 +61,7 @@ const DISPLAY_ONLY: Readonly<Partial<Record<IblParamName, readonly ViewKind[] | 
 
 export class PbrIbl extends PbrElement<IblSchema> {
   static override schema = IBL_SCHEMA;
-  static override commonAttributes = ['compact', 'label'] as const;
+  static override commonAttributes = ['compact', 'controls', 'label'] as const;
   static override template = IBL_TEMPLATE;
   static override styles = widgetStyles(STYLES);
 
@@ -103,7 +103,7 @@ export class PbrIbl extends PbrElement<IblSchema> {
     this.lutView = new LutView(this.root, this.views, this.ctx);
     this.mipsView = new MipsView(this.root, this.views, this.ctx);
     this.pickPanel = new PickPanel(this.root, this.ctx);
-    this.root.querySelector('.controls')!.replaceChildren(...buildIblPanel(this.store, this.controlsShown, 'ibl'));
+    this.buildControls();
     const store = this.store;
     installSplitLine(this.views.canvas('split'), {
       get value() {
@@ -177,8 +177,16 @@ export class PbrIbl extends PbrElement<IblSchema> {
     );
   }
 
+  /** The panel: what `controls` chooses (all of it without the attribute), the rest behind "More controls". */
+  private buildControls(): void {
+    const selection = selectControls(this.getAttribute('controls'), IBL_CONTROL_GROUPS, IBL_SCHEMA, Object.keys(IBL_CONTROL_GROUPS));
+    this.setMessage('controls', selection.message);
+    this.root.querySelector('.controls')!.replaceChildren(...buildIblPanel(this.store, this.controlsShown, 'ibl', selection.names));
+  }
+
   protected override updated(changed: PropertyValues<this>): void {
     super.updated(changed);
+    if (changed.has('controls')) this.buildControls();
     if (changed.has('label')) this.compareView.describe(this.getAttribute('label'));
   }
 

@@ -4,29 +4,52 @@
  */
 import { IBL_CONTROL_GROUPS, IBL_GROUP_LABELS, IBL_SCHEMA, SAMPLE_PARAMS, type IblParamName, type IblSchema } from '../../state/ibl';
 import type { ParamStore } from '../../state/schema';
-import { fieldset, schemaControl, type Control } from '../base/controls';
+import { fieldset, moreDisclosure, schemaControl, type Control } from '../base/controls';
 
 type SampleParam = (typeof SAMPLE_PARAMS)[number];
 
 const isSampleParam = (name: string): name is SampleParam => (SAMPLE_PARAMS as readonly string[]).includes(name);
 
-/** Build every group's fieldset, keeping each control in `into` (by name) for syncing. */
-export function buildIblPanel(store: ParamStore<IblSchema>, into: Map<IblParamName, Control>, idPrefix: string): HTMLFieldSetElement[] {
+/**
+ * The `selected` parameters' fieldsets, then every other control behind "More controls", keeping
+ * each control in `into` (by name) for syncing.
+ */
+export function buildIblPanel(
+  store: ParamStore<IblSchema>,
+  into: Map<IblParamName, Control>,
+  idPrefix: string,
+  selected: ReadonlySet<IblParamName>,
+): HTMLElement[] {
   into.clear();
-  return Object.entries(IBL_CONTROL_GROUPS).map(([group, names]) =>
-    fieldset(
-      IBL_GROUP_LABELS[group] ?? group,
-      names.map((name) => {
-        const onInput = (value: unknown) => {
-          store.set(name, value, 'control');
-          into.get(name)?.sync(); // a refused value snaps the control back
-        };
-        const control = isSampleParam(name) ? sampleControl(store, name, idPrefix, onInput) : schemaControl(store, name, idPrefix, onInput);
-        into.set(name, control);
-        return control.row;
-      }),
-    ),
-  );
+  const shown = groupFieldsets(store, into, idPrefix, (n) => selected.has(n));
+  const rest = groupFieldsets(store, into, idPrefix, (n) => !selected.has(n));
+  const count = Object.values(IBL_CONTROL_GROUPS).flat().length - selected.size;
+  return rest.length ? [...shown, ...moreDisclosure(rest, `${idPrefix}-more`, count)] : shown;
+}
+
+function groupFieldsets(
+  store: ParamStore<IblSchema>,
+  into: Map<IblParamName, Control>,
+  idPrefix: string,
+  keep: (name: IblParamName) => boolean,
+): HTMLFieldSetElement[] {
+  return Object.entries(IBL_CONTROL_GROUPS)
+    .map(([group, all]) => [group, all.filter(keep)] as const)
+    .filter(([, names]) => names.length > 0)
+    .map(([group, names]) =>
+      fieldset(
+        IBL_GROUP_LABELS[group] ?? group,
+        names.map((name) => {
+          const onInput = (value: unknown) => {
+            store.set(name, value, 'control');
+            into.get(name)?.sync(); // a refused value snaps the control back
+          };
+          const control = isSampleParam(name) ? sampleControl(store, name, idPrefix, onInput) : schemaControl(store, name, idPrefix, onInput);
+          into.set(name, control);
+          return control.row;
+        }),
+      ),
+    );
 }
 
 /** A slider over log2 of a sample count (1, 2, 4, ... max), its value text "128 samples". */

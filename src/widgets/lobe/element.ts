@@ -18,6 +18,7 @@ import { unsafeCSS } from '@lit/reactive-element';
 import type { Material } from '../../brdf';
 import { hexToLinear } from '../../color/srgb';
 import { attributeText, quoted } from '../../format';
+import type { PropertyValues } from '@lit/reactive-element';
 import type { ChangeSource, ParamChange } from '../../state/schema';
 import { LOBE_SCHEMA, MAX_VIEW_ANGLE_DEG, type LobeSchema, type LobeValues } from '../../state/lobe';
 import { lobeModel } from '../../plots/lobe';
@@ -25,7 +26,7 @@ import { buildLobePlot, lobeCsv, lobeReadout, RAD_TO_DEG, type LobeInput, type L
 import { LOBE_FRAME, radialAxis } from '../../plots/polar';
 import { toCsv } from '../../plots/csv';
 import { PbrElement, defineWidget } from '../base/element';
-import { buildControlPanel, schemaControl, type Control } from '../base/controls';
+import { buildPanelWithMore, schemaControl, selectControls, type Control } from '../base/controls';
 import { downloadText } from '../base/download';
 import { PLOT_STYLES, WIDGET_STYLES } from '../base/styles';
 import { ComparePicker, Comparison } from './compare';
@@ -62,7 +63,7 @@ const CONTROL_GROUPS = {
 
 export class PbrLobe extends PbrElement<LobeSchema> {
   static override schema = LOBE_SCHEMA;
-  static override commonAttributes = ['compact'] as const;
+  static override commonAttributes = ['compact', 'controls'] as const;
   static override extraAttributes = ['compare', 'follow-pick', 'view'];
   static override template = LOBE_TEMPLATE;
   /** The shared rules, then plots.css, then the lobe's own (the cascade order it always had). */
@@ -178,6 +179,11 @@ export class PbrLobe extends PbrElement<LobeSchema> {
     this.toggleAttribute('follow-pick', Boolean(on));
   }
 
+  protected override updated(changed: PropertyValues<this>): void {
+    super.updated(changed);
+    if (changed.has('controls')) this.buildControls();
+  }
+
   protected override extraAttributeChanged(attr: string, value: string | null): void {
     if (attr === 'compare') this.setCompare(value);
     else if (attr === 'view') this.applyViewMode(value);
@@ -289,11 +295,16 @@ export class PbrLobe extends PbrElement<LobeSchema> {
 
   /** The panel (hidden by CSS when compact), with the comparison picker in the Model group. */
   private buildControls(): void {
-    const all = new Set(Object.values(CONTROL_GROUPS).flat() as LobeParamName[]);
-    const panel = buildControlPanel(this.store, CONTROL_GROUPS, {}, all, this.controlsShown);
-    panel[panel.length - 1]!.append(this.comparePicker.row);
+    // `controls` chooses what the panel shows (every group without it); the rest is behind "More controls".
+    const selection = selectControls(this.getAttribute('controls'), CONTROL_GROUPS, LOBE_SCHEMA, Object.keys(CONTROL_GROUPS));
+    this.setMessage('controls', selection.message);
+    const panel = buildPanelWithMore(this.store, CONTROL_GROUPS, {}, selection.names, this.controlsShown);
+    const host = this.root.querySelector('.controls')!;
+    host.replaceChildren(...panel);
+    // The comparison picker goes in the Model group, wherever that group is.
+    const model = [...host.querySelectorAll('fieldset')].find((f) => f.querySelector('legend')?.textContent === 'Model');
+    (model ?? host).append(this.comparePicker.row);
     this.comparePicker.sync(this.comparison.text);
-    this.root.querySelector('.controls')!.replaceChildren(...panel);
     // In 3D-only mode the 2D plot's handle of v is hidden: a slider sets the view angle instead.
     const theta = schemaControl(this.store, 'theta', 'c', (v) => this.setTheta(v as number, 'control'));
     this.controlsShown.set('theta', theta);

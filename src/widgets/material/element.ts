@@ -31,7 +31,8 @@ import {
 } from '../../state/material';
 import type { ChangeSource, ParamChange } from '../../state/schema';
 import { PbrElement, defineWidget } from '../base/element';
-import { buildControlPanel, selectControls, type Control } from '../base/controls';
+import { buildPanelWithMore, selectControls, type Control } from '../base/controls';
+import { linkPanel, type PanelLink } from './controls-from';
 import { RendererHandle } from '../base/renderer';
 import { widgetStyles } from '../base/styles';
 import { EXPORT_SCALE, type WidgetExports } from '../base/exports';
@@ -47,6 +48,8 @@ export type { MaterialReadout } from './readout';
 export class PbrMaterial extends PbrElement<MaterialSchema> implements RenderClient, InteractionTarget {
   static override schema = MATERIAL_SCHEMA;
   static override commonAttributes = ['compact', 'controls', 'label'] as const;
+  /** `controls-from="id"`: no panel of its own; the panel of <pbr-material id="id"> drives both (./controls-from.ts). */
+  static override extraAttributes = ['controls-from'];
   static override template = MATERIAL_TEMPLATE;
   static override styles = widgetStyles(STYLES);
   /** Names people reach for first, and what this element calls them. */
@@ -68,6 +71,7 @@ export class PbrMaterial extends PbrElement<MaterialSchema> implements RenderCli
     pick: HTMLElement;
   };
   private readonly controlsShown = new Map<MaterialParamName, Control>();
+  private panelLink: PanelLink | null = null;
   private readonly picker = new PickEvaluator();
   private linkedTerm: LinkableTerm | null = null;
   private pickHit: PickHit | null = null;
@@ -156,6 +160,21 @@ export class PbrMaterial extends PbrElement<MaterialSchema> implements RenderCli
     this.store.set(az, wrapDegrees(p[az] + dAzimuth), source);
     const spec = MATERIAL_SCHEMA[el];
     this.store.set(el, Math.min(spec.max, Math.max(spec.min, p[el] + dElevation)), source);
+  }
+
+  override connectedCallback(): void {
+    super.connectedCallback();
+    if (this.hasAttribute('controls-from')) this.buildControls();
+  }
+
+  override disconnectedCallback(): void {
+    super.disconnectedCallback();
+    this.panelLink?.disconnect();
+    this.panelLink = null;
+  }
+
+  protected override extraAttributeChanged(attr: string): void {
+    if (attr === 'controls-from') this.buildControls();
   }
 
   protected override updated(changed: PropertyValues<this>): void {
@@ -252,13 +271,37 @@ export class PbrMaterial extends PbrElement<MaterialSchema> implements RenderCli
       host.replaceChildren();
       return;
     }
-    const panel = buildControlPanel(this.store, CONTROL_GROUPS, GROUP_LABELS, selection.names, this.controlsShown);
-    host.replaceChildren(
-      ...panel,
-      dragModeControl(this.dragMode, (mode) => {
-        this.dragMode = mode;
-      }),
-    );
+    if (this.followPanel()) return;
+    const panel = buildPanelWithMore(this.store, CONTROL_GROUPS, GROUP_LABELS, selection.names, this.controlsShown);
+    const dragMode = dragModeControl(this.dragMode, (mode) => {
+      this.dragMode = mode;
+    });
+    host.replaceChildren(...panel);
+    // What dragging moves belongs with the chosen controls, before the "More controls" button.
+    host.insertBefore(dragMode, host.querySelector('.more-toggle'));
+  }
+  /**
+   * With `controls-from`, link to the leader and show a note in place of the panel; false (build
+   * the own panel) without the attribute or when there is no such leader (with a message).
+   */
+  private followPanel(): boolean {
+    this.panelLink?.disconnect();
+    this.panelLink = null;
+    const id = this.getAttribute('controls-from');
+    this.setMessage('controls-from', null);
+    if (id === null || !this.isConnected) return false;
+    const link = linkPanel(this, id, new Map(Object.entries(MATERIAL_SCHEMA).map(([name, spec]) => [name, spec.attribute])));
+    if (!link.leader) {
+      this.setMessage('controls-from', `controls-from="${id}": no other <pbr-material id="${id}"> on the page; this one keeps its own panel.`);
+      return false;
+    }
+    this.panelLink = link;
+    this.controlsShown.clear();
+    const note = document.createElement('p');
+    note.className = 'driven';
+    note.textContent = `Its controls: the panel of “${link.leader.getAttribute('label') ?? id}”, which drives both pictures.`;
+    this.els.controls.replaceChildren(note);
+    return true;
   }
 }
 

@@ -34,11 +34,11 @@ const SCHEMAS: Readonly<Record<string, Schema>> = {
 
 /** Attributes that are not schema parameters, per widget (its commonAttributes and extraAttributes). */
 const OTHER_ATTRIBUTES: Readonly<Record<string, readonly string[]>> = {
-  'pbr-material': ['compact', 'controls', 'label'],
-  'pbr-lobe': ['compact', 'compare', 'follow-pick', 'view'],
-  'pbr-energy': ['compact'],
+  'pbr-material': ['compact', 'controls', 'label', 'controls-from'],
+  'pbr-lobe': ['compact', 'controls', 'compare', 'follow-pick', 'view'],
+  'pbr-energy': ['compact', 'controls'],
   'pbr-furnace': ['label'],
-  'pbr-ibl': ['compact', 'label'],
+  'pbr-ibl': ['compact', 'controls', 'label'],
   'pbr-playground': ['controls', 'exercise', 'label'],
 };
 
