@@ -1,6 +1,7 @@
 /**
  * What a widget saves (issue 12): a PNG of the sphere drawn again at twice its CSS size, with
- * its state link in the PNG's text chunk; the plots as SVG files that look like the widget; the
+ * its state link in the PNG's text chunk; the furnace's converging picture at 2x, each computed
+ * pixel repeated; the plots as SVG files that look like the widget; the
  * numbers as CSV equal to the readout's. One page with one of each widget.
  */
 import { readFileSync } from 'node:fs';
@@ -138,6 +139,41 @@ test('Save CSV: the energy curves and the furnace table equal the readouts', asy
     spheres.map((s) => [s.roughness, s.metallic, s.compensated ? 1 : 0, s.truth.centre, s.truth.min, s.truth.max, s.fast.centre, s.fast.min, s.fast.max]),
   );
   expect(parseCsv((await save(page, page.locator('pbr-furnace'), 'csv')).bytes.toString('utf8')).columns).toEqual(parseCsv(f.text).columns);
+});
+
+test('Save PNG of the furnace: at twice its CSS size, each computed pixel repeated (a converging picture cannot be drawn again)', async ({ page }) => {
+  const furnace = page.locator('pbr-furnace');
+  await furnace.scrollIntoViewIfNeeded();
+  await expect.poll(async () => (await readoutOf<FurnaceReadout>(page, 'pbr-furnace')).samples, { timeout: 60_000 }).toBeGreaterThan(0);
+  const css = await furnace.evaluate((el) => {
+    const c = el.shadowRoot!.querySelector('canvas')!;
+    return { width: c.clientWidth, height: c.clientHeight };
+  });
+  const { bytes } = await save(page, furnace, 'png');
+  const png = readPng(bytes);
+  expect([png.width, png.height]).toEqual([2 * css.width, 2 * css.height]);
+  expect(png.texts.Software).toBe('PBR Lab');
+  // Nearest-neighbour: every 2 x 2 block is one colour; and the picture is not blank.
+  const blocks = await page.evaluate(async (b64) => {
+    const bitmap = await createImageBitmap(await (await fetch(`data:image/png;base64,${b64}`)).blob());
+    const c = new OffscreenCanvas(bitmap.width, bitmap.height);
+    const ctx = c.getContext('2d')!;
+    ctx.drawImage(bitmap, 0, 0);
+    const d = ctx.getImageData(0, 0, c.width, c.height).data;
+    const at = (x: number, y: number) => 4 * (y * c.width + x);
+    let uneven = 0;
+    const colours = new Set<number>();
+    for (let y = 0; y < c.height; y += 2) {
+      for (let x = 0; x < c.width; x += 2) {
+        const p = at(x, y);
+        colours.add((d[p]! << 16) | (d[p + 1]! << 8) | d[p + 2]!);
+        for (const q of [at(x + 1, y), at(x, y + 1), at(x + 1, y + 1)]) if (d[q] !== d[p] || d[q + 1] !== d[p + 1] || d[q + 2] !== d[p + 2]) uneven++;
+      }
+    }
+    return { uneven, colours: colours.size };
+  }, bytes.toString('base64'));
+  expect(blocks.uneven).toBe(0);
+  expect(blocks.colours).toBeGreaterThan(10);
 });
 
 test('Save CSV: the IBL error table equals the readout', async ({ page }) => {

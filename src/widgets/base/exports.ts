@@ -121,12 +121,22 @@ export async function rasterizeSvg(svg: SVGSVGElement, scale = EXPORT_SCALE): Pr
   }
 }
 
-/** A copy of a canvas as it is now (a picture that cannot be drawn again, such as a converging one). */
+/**
+ * A copy of a canvas as it is now, at EXPORT_SCALE device pixels per CSS pixel, for a picture
+ * that cannot be drawn again at that size (a converging ground truth: its pixels are what was
+ * summed). Each pixel is repeated, not interpolated (imageSmoothingEnabled off), so the file
+ * shows the computed pixels sharply; a canvas already drawn at that density is copied as it is.
+ */
 export function copyCanvas(source: HTMLCanvasElement): HTMLCanvasElement {
+  const scale = Math.max(1, Math.round((EXPORT_SCALE * (source.clientWidth || source.width)) / source.width));
   const canvas = document.createElement('canvas');
-  canvas.width = source.width;
-  canvas.height = source.height;
-  canvas.getContext('2d')?.drawImage(source, 0, 0);
+  canvas.width = source.width * scale;
+  canvas.height = source.height * scale;
+  const ctx = canvas.getContext('2d');
+  if (ctx) {
+    ctx.imageSmoothingEnabled = false;
+    ctx.drawImage(source, 0, 0, canvas.width, canvas.height);
+  }
   return canvas;
 }
 
