@@ -106,7 +106,8 @@ export function lessonsPlugin(options: LessonsPluginOptions = {}): Plugin {
       const r = path.resolve(userConfig.root ?? process.cwd());
       const dir = path.join(r, dirName);
       const input: Record<string, string> = { index: path.join(r, 'index.html') };
-      for (const l of listLessons(dir, r)) input[`lessons/${l.slug}`] = path.join(dir, `${l.slug}.html`);
+      // Drafts are served in dev (to write them) but never built: the site ships published lessons only.
+      for (const l of publishedLessons(listLessons(dir, r))) input[`lessons/${l.slug}`] = path.join(dir, `${l.slug}.html`);
       for (const p of SITE_PAGES) input[p.path.replace(/\.html$/, '')] = path.join(r, p.path);
       return { build: { rolldownOptions: { input } } };
     },
