@@ -1,7 +1,11 @@
 /**
- * The split-sum DFG LUT (Karis 2013, "Real Shading in Unreal Engine 4", eq. 8): generated on the
- * GPU once per renderer (page) per geometry model and size, and shared by every widget that
- * needs it (<pbr-furnace>'s fast path, the IBL widgets).
+ * The split-sum DFG LUT (Karis 2013, "Real Shading in Unreal Engine 4", eq. 8), once per renderer
+ * (page) per geometry model and size, shared by every widget that needs it (<pbr-furnace>'s fast
+ * path, the IBL widgets). At the default size it is data: the float64 quadrature's table, made at
+ * build time (src/brdf/data/dfgLut.ts, 96 kB a model, 7.6e-6 of the quadrature), fetched and
+ * uploaded instead of drawn (185 ms of SwiftShader's GPU a model). Any other size, a table that
+ * cannot be fetched, and `{ source: 'gpu' }` (the benchmark, the lesson on how it is made) draw
+ * it on the GPU as below.
  *
  *   import { getDfgLut } from './dfgLut';
  *   const lut = getDfgLut(renderer, 'schlick-ggx');   // THREE.Texture, size x size, (scale, bias, t) in .rgb
@@ -33,6 +37,7 @@ import { filterableFloatType, floatTarget } from '../core/targets';
 import { defineUniforms } from '../core/uniforms';
 import { bandSizer, syncRead, warmUp, type Rect, type Steps } from '../core/gpuSteps';
 import { dfgLutDefines, type DfgLutStrategy } from './defines';
+import { DFG_LUT_CHANNELS, DFG_LUT_TABLE_SIZE, decodeDfgLut } from '../../brdf/data/dfgLut';
 
 /**
  * Default side: 128 (UE4's and Filament's size), fine enough that linear interpolation between
@@ -48,8 +53,51 @@ export const DFG_LUT_DEFAULT_SIZE = 128;
 export const DFG_LUT_SAMPLES = 256;
 export const DFG_LUT_STRATEGY: DfgLutStrategy = 'vndf-clipped';
 
+/** Where a LUT comes from: the shipped table (default size) or the GPU generator. */
+export type DfgLutSource = 'shipped' | 'gpu';
+
+/**
+ * The shipped tables' URLs (src/brdf/data/dfg-lut-<model>.bin), each from a module of its own:
+ * Vite copies each table into the site's build, and the widget bundle (which inlines assets)
+ * holds each in its own chunk, so a page fetches the models it uses and no other.
+ */
+const SHIPPED_URLS: Readonly<Record<GeometryModel, () => Promise<{ default: string }>>> = {
+  'schlick-ggx': () => import('../../brdf/data/dfgLutUrl/schlick-ggx'),
+  'smith-separable': () => import('../../brdf/data/dfgLutUrl/smith-separable'),
+  'smith-height-correlated': () => import('../../brdf/data/dfgLutUrl/smith-height-correlated'),
+};
+
+/** A shipped table of one model, fetched once per page: its texels, or null if it could not be had (then the GPU draws it). */
+const shippedTables = new Map<GeometryModel, { state: 'loading' | 'ready' | 'failed'; texels: Float64Array | null; ms: number }>();
+
+function shippedTable(geometry: GeometryModel) {
+  let entry = shippedTables.get(geometry);
+  if (!entry) {
+    const created = { state: 'loading' as 'loading' | 'ready' | 'failed', texels: null as Float64Array | null, ms: Number.NaN };
+    entry = created;
+    shippedTables.set(geometry, created);
+    const t0 = performance.now();
+    SHIPPED_URLS[geometry]()
+      .then((m) => fetch(m.default))
+      .then((r) => (r.ok ? r.arrayBuffer() : Promise.reject(new Error(`${r.status} ${r.statusText}`))))
+      .then((bytes) => {
+        created.texels = decodeDfgLut(new Uint8Array(bytes));
+        created.state = 'ready';
+        created.ms = performance.now() - t0;
+      })
+      .catch((e: unknown) => {
+        console.info(`PBR Lab: the DFG LUT of ${geometry} is drawn on the GPU (its table did not load: ${e instanceof Error ? e.message : String(e)}).`);
+        created.state = 'failed';
+      });
+  }
+  return entry;
+}
+
 interface LutEntry {
-  target: THREE.WebGLRenderTarget;
+  /** The GPU generator's target (made when the GPU draws this LUT). */
+  target: THREE.WebGLRenderTarget | null;
+  /** The shipped table, uploaded (when this LUT is data). */
+  data: THREE.DataTexture | null;
   geometry: GeometryModel;
   size: number;
   generations: number;
@@ -59,6 +107,7 @@ interface LutEntry {
   ms: number;
   /** readDfgLut's read-back of the current contents; null until read and after each generate(). */
   nodes: Float32Array | null;
+  source: DfgLutSource;
 }
 
 /** The LUTs generated for one renderer, by `${geometry}/${size}`. */
@@ -69,11 +118,61 @@ const perRenderer = new WeakMap<THREE.WebGLRenderer, RendererLuts>();
 const NO_UNIFORMS = defineUniforms({});
 let totalGenerations = 0;
 
-/** The shared LUT of a geometry model (generated on the first call for this renderer). */
+/**
+ * The shared LUT of a geometry model: the shipped table once it has loaded (dfgLutSteps waits
+ * for it), else drawn on the GPU on the first call for this renderer.
+ */
 export function getDfgLut(renderer: THREE.WebGLRenderer, geometry: GeometryModel, size = DFG_LUT_DEFAULT_SIZE): THREE.Texture {
   const entry = lutEntry(renderer, geometry, size);
-  if (entry.rows < size) generate(renderer, entry);
-  return entry.target.texture;
+  if (entry.data) return entry.data;
+  if (entry.rows < size && !uploadShipped(renderer, entry)) generate(renderer, entry);
+  return entry.data ?? gpuTarget(renderer, entry).texture;
+}
+
+/** Upload the shipped table into this entry if it has loaded; false if the GPU must draw it. */
+function uploadShipped(renderer: THREE.WebGLRenderer, entry: LutEntry): boolean {
+  if (entry.size !== DFG_LUT_TABLE_SIZE || entry.source !== 'shipped' || entry.rows > 0) return false;
+  const table = shippedTable(entry.geometry);
+  if (table.state !== 'ready' || !table.texels) return false;
+  const { size } = entry;
+  const type = filterableFloatType(renderer);
+  const rgba = new Float32Array(size * size * 4);
+  for (let k = 0; k < size * size; k++) {
+    for (let c = 0; c < DFG_LUT_CHANNELS; c++) rgba[4 * k + c] = table.texels[k * DFG_LUT_CHANNELS + c]!;
+    rgba[4 * k + 3] = 1;
+  }
+  const pixels = type === THREE.FloatType ? rgba : Uint16Array.from(rgba, (v) => THREE.DataUtils.toHalfFloat(v));
+  const texture = new THREE.DataTexture(pixels, size, size, THREE.RGBAFormat, type);
+  texture.name = `dfg-lut/${entry.geometry}/${size} (shipped)`;
+  texture.magFilter = THREE.LinearFilter;
+  texture.minFilter = THREE.LinearFilter;
+  texture.generateMipmaps = false;
+  texture.needsUpdate = true;
+  entry.data = texture;
+  entry.rows = size;
+  entry.ms = table.ms;
+  finished(entry);
+  entry.nodes = scaleBias(table.texels, size);
+  return true;
+}
+
+/** (scale, bias) of interleaved (scale, bias, t) texels, as readDfgLut gives them. */
+function scaleBias(texels: Float64Array, size: number): Float32Array {
+  const out = new Float32Array(size * size * 2);
+  for (let k = 0; k < size * size; k++) {
+    out[2 * k] = texels[k * DFG_LUT_CHANNELS]!;
+    out[2 * k + 1] = texels[k * DFG_LUT_CHANNELS + 1]!;
+  }
+  return out;
+}
+
+function gpuTarget(renderer: THREE.WebGLRenderer, entry: LutEntry): THREE.WebGLRenderTarget {
+  entry.target ??= floatTarget(entry.size, entry.size, {
+    name: `dfg-lut/${entry.geometry}/${entry.size}`,
+    filter: 'linear',
+    type: filterableFloatType(renderer),
+  });
+  return entry.target;
 }
 
 /**
@@ -81,17 +180,23 @@ export function getDfgLut(renderer: THREE.WebGLRenderer, geometry: GeometryModel
  * responding while it is made (one draw of it took 800 ms here). Ends once the LUT is complete;
  * getDfgLut then returns it without drawing.
  */
-export function* dfgLutSteps(renderer: THREE.WebGLRenderer, geometry: GeometryModel, size = DFG_LUT_DEFAULT_SIZE): Steps {
-  const entry = lutEntry(renderer, geometry, size);
+export function* dfgLutSteps(renderer: THREE.WebGLRenderer, geometry: GeometryModel, size = DFG_LUT_DEFAULT_SIZE, source: DfgLutSource = 'shipped'): Steps {
+  const entry = lutEntry(renderer, geometry, size, source);
   if (entry.rows >= size) return;
+  // The shipped table: wait for it (no GPU work), then upload it.
+  if (entry.source === 'shipped' && size === DFG_LUT_TABLE_SIZE) {
+    while (shippedTable(geometry).state === 'loading') yield 'wait';
+    if (uploadShipped(renderer, entry)) return;
+  }
+  const target = gpuTarget(renderer, entry);
   const material = lutMaterial(geometry, size);
-  const drawRows = (rect: Rect) => drawFullscreen(renderer, material, { target: entry.target, scissor: rect });
-  yield* warmUp(renderer, material, drawRows, () => compileFullscreen(renderer, material, { target: entry.target }), false);
+  const drawRows = (rect: Rect) => drawFullscreen(renderer, material, { target, scissor: rect });
+  yield* warmUp(renderer, material, drawRows, () => compileFullscreen(renderer, material, { target }), false);
   while (entry.rows < size) {
     const rows = Math.min(size - entry.rows, bandSizer.rows('dfg-lut', size * DFG_LUT_SAMPLES, size));
     const t0 = performance.now();
     drawRows({ x: 0, y: entry.rows, width: size, height: rows });
-    syncRead(renderer, entry.target);
+    syncRead(renderer, target);
     const ms = performance.now() - t0;
     bandSizer.record('dfg-lut', rows, size * DFG_LUT_SAMPLES, ms);
     entry.ms += ms;
@@ -101,21 +206,24 @@ export function* dfgLutSteps(renderer: THREE.WebGLRenderer, geometry: GeometryMo
   }
 }
 
-function lutEntry(renderer: THREE.WebGLRenderer, geometry: GeometryModel, size: number): LutEntry {
+/**
+ * The page's entry of a LUT; `source` is how it is made, fixed by the first caller (the GPU
+ * generator's own checks ask for 'gpu' before any widget draws).
+ */
+function lutEntry(renderer: THREE.WebGLRenderer, geometry: GeometryModel, size: number, source: DfgLutSource = 'shipped'): LutEntry {
   if (!GEOMETRY_MODELS.includes(geometry)) throw new RangeError(`getDfgLut: unknown geometry model "${String(geometry)}"`);
   if (!Number.isInteger(size) || size < 2 || size > 1024) throw new RangeError(`getDfgLut: size must be an integer in [2, 1024], got ${size}`);
   const luts = rendererLuts(renderer);
   const key = `${geometry}/${size}`;
   let entry = luts.get(key);
   if (!entry) {
-    const target = floatTarget(size, size, { name: `dfg-lut/${geometry}/${size}`, filter: 'linear', type: filterableFloatType(renderer) });
-    entry = { target, geometry, size, generations: 0, rows: 0, ms: 0, nodes: null };
+    entry = { target: null, data: null, source, geometry, size, generations: 0, rows: 0, ms: 0, nodes: null };
     luts.set(key, entry);
   }
   return entry;
 }
 
-/** How many LUTs were rendered on this page (each geometry and size once, plus context restores). */
+/** How many LUTs were made on this page, drawn or uploaded (each geometry and size once, plus context restores). */
 export function dfgLutGenerations(): number {
   return totalGenerations;
 }
@@ -134,12 +242,13 @@ export function readDfgLut(renderer: THREE.WebGLRenderer, geometry: GeometryMode
 
 function readNodes(renderer: THREE.WebGLRenderer, entry: LutEntry): Float32Array {
   const size = entry.size;
+  const target = gpuTarget(renderer, entry);
   const rgba = new Float32Array(size * size * 4);
-  if (entry.target.texture.type === THREE.FloatType) {
-    renderer.readRenderTargetPixels(entry.target, 0, 0, size, size, rgba);
+  if (target.texture.type === THREE.FloatType) {
+    renderer.readRenderTargetPixels(target, 0, 0, size, size, rgba);
   } else {
     const half = new Uint16Array(size * size * 4);
-    renderer.readRenderTargetPixels(entry.target, 0, 0, size, size, half);
+    renderer.readRenderTargetPixels(target, 0, 0, size, size, half);
     half.forEach((h, k) => {
       rgba[k] = THREE.DataUtils.fromHalfFloat(h);
     });
@@ -161,6 +270,13 @@ function rendererLuts(renderer: THREE.WebGLRenderer): RendererLuts {
     // three.js re-initialises its state in its own listener, registered before this one.
     renderer.domElement.addEventListener('webglcontextrestored', () => {
       for (const entry of created.values()) {
+        if (entry.data) {
+          // three.js uploads the table again on its next use: made again, as a drawn one would be.
+          entry.data.needsUpdate = true;
+          entry.generations++;
+          totalGenerations++;
+          continue;
+        }
         entry.rows = 0;
         generate(renderer, entry);
       }
@@ -187,7 +303,7 @@ function lutMaterial(geometry: GeometryModel, size: number): THREE.RawShaderMate
 function generate(renderer: THREE.WebGLRenderer, entry: LutEntry): void {
   const { size } = entry;
   drawFullscreen(renderer, lutMaterial(entry.geometry, size), {
-    target: entry.target,
+    target: gpuTarget(renderer, entry),
     scissor: { x: 0, y: entry.rows, width: size, height: size - entry.rows },
   });
   entry.rows = size;
@@ -195,7 +311,7 @@ function generate(renderer: THREE.WebGLRenderer, entry: LutEntry): void {
   finished(entry);
 }
 
-/** The GPU time of the LUT's bands (dfgLutSteps), NaN if it was drawn at once or is not complete. */
+/** The GPU time of the LUT's bands (dfgLutSteps), the shipped table's fetch and decode, NaN if it was drawn at once or is not complete. */
 export function dfgLutMs(renderer: THREE.WebGLRenderer, geometry: GeometryModel, size = DFG_LUT_DEFAULT_SIZE): number {
   const entry = rendererLuts(renderer).get(`${geometry}/${size}`);
   return entry && entry.rows >= size ? entry.ms : Number.NaN;

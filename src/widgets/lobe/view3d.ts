@@ -100,6 +100,7 @@ export class Lobe3dView implements LobeView, RenderClient, OrbitTarget {
     this.host.hidden = !on;
     clearTimeout(this.releaseTimer);
     if (on && !this.gl) {
+      if (this.last) this.render(this.last.plot, this.last.state);
       this.loadGl();
       return;
     }
@@ -130,6 +131,7 @@ export class Lobe3dView implements LobeView, RenderClient, OrbitTarget {
     this.glLoading = true;
     void loadGl().then((gl) => {
       gl.scene.setCamera(this.azimuth, this.elevation);
+      if (this.mesh) gl.scene.setMesh(this.mesh);
       this.gl = gl;
       if (this.enabled) this.setEnabled(true);
     });
@@ -150,16 +152,17 @@ export class Lobe3dView implements LobeView, RenderClient, OrbitTarget {
 
   render(plot: LobePlot, state: LobeViewState): void {
     this.last = { plot, state };
-    if (!this.handle) return; // off: build when shown
+    if (!this.enabled) return; // off: build when shown
     const p = plot.main.params;
     const key = JSON.stringify([p.material, p.lobe, p.thetaV, p.quantity, p.channel, state.scale]);
     if (key === this.key) return;
     this.key = key;
+    // The mesh is plain TypeScript: built (and described) while the GL part may still be loading.
     this.mesh = buildLobeMesh(p, state.scale);
-    this.gl!.scene.setMesh(this.mesh);
+    this.gl?.scene.setMesh(this.mesh);
     this.rebuilds++;
     this.describe();
-    this.handle.invalidate();
+    this.handle?.invalidate();
   }
 
   /** RenderClient: draw with the shared renderer (called by src/gl/core/renderer.ts). */
