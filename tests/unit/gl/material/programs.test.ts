@@ -109,9 +109,13 @@ describe('energy texture', () => {
       expect(data[(j * ENERGY_LUT_SIZE + i) * 2]).toBe(Math.fround(E));
       expect(data[(j * ENERGY_LUT_SIZE + i) * 2 + 1]).toBe(Math.fround(1 - E));
     }
-    // The point of storing the loss: near E = 1 it keeps digits an fp32 E has lost.
-    let k = 0;
-    while (1 - table.E[k]! > 1e-6) k++;
+    // The point of storing the loss: near E = 1 it keeps digits an fp32 E has lost. The shipped
+    // table's E are unorm16 (src/brdf/data/unorm16.ts): its smallest loss, one step (1.5e-5), rounded once.
+    let k = -1;
+    table.E.forEach((E, n) => {
+      if (1 - E > 0 && (k < 0 || 1 - E < 1 - table.E[k]!)) k = n;
+    });
+    expect(1 - table.E[k]!).toBeLessThan(1e-4);
     expect(Math.abs(data[k * 2 + 1]! - (1 - table.E[k]!)) / (1 - table.E[k]!)).toBeLessThan(1e-7);
   });
 
