@@ -60,3 +60,56 @@ test('controls-from naming no widget says so and keeps the own panel', async ({ 
   });
   expect(messages.join(' ')).toContain('controls-from="no-such-widget"');
 });
+
+/**
+ * Figures stay with their words: in lesson 6 every equation factor a reader is asked to hover is
+ * on the same screen as the sphere it changes (the sticky figure of .figure-beside), on a desktop
+ * and on a phone. "In view" means the whole canvas is inside the viewport when the hover happens.
+ */
+for (const screen of [
+  { name: 'desktop 1280x900', viewport: { width: 1280, height: 900 } },
+  { name: 'phone 390x844', viewport: { width: 390, height: 844 } },
+]) {
+  test.describe(screen.name, () => {
+    test.use({ viewport: screen.viewport });
+    test('lesson 6: each hovered factor has its sphere in view, showing that factor', async ({ page }) => {
+      await page.goto('/lessons/06-cook-torrance.html');
+      const sphere = page.locator('.figure-beside > pbr-material');
+      const terms = page.locator('.figure-beside .term-link[data-term]');
+      const count = await terms.count();
+      expect(count, 'the lesson links the factors of its equations').toBeGreaterThanOrEqual(6);
+      for (let i = 0; i < count; i++) {
+        const term = terms.nth(i);
+        // Scrolled as a reader reads: the factor in the lower part of the screen, clear of a figure
+        // stuck to the top (a wide equation also scrolls sideways to it).
+        await term.evaluate((el) => {
+          el.scrollIntoView({ block: 'center', inline: 'center' });
+          window.scrollBy(0, el.getBoundingClientRect().top - innerHeight * 0.7);
+        });
+        // A point of the factor that the factor itself receives (KaTeX's layout boxes of a
+        // neighbouring part can lie over a factor's centre): where a reader's pointer would rest.
+        const point = await term.evaluate((el) => {
+          for (const r of el.getClientRects()) {
+            for (let fy = 0.5; fy > 0.05; fy -= 0.1) {
+              for (let fx = 0.5; fx > 0.05; fx -= 0.1) {
+                const x = r.left + fx * r.width;
+                const y = r.top + fy * r.height;
+                if (el.contains(document.elementFromPoint(x, y))) return { x, y };
+              }
+            }
+          }
+          return null;
+        });
+        expect(point, 'the factor can be pointed at').not.toBeNull();
+        await page.mouse.move(point!.x, point!.y);
+        const name = await term.getAttribute('data-term');
+        await expect.poll(() => sphere.evaluate((el) => (el as unknown as { readout: { linkedTerm: string | null } }).readout.linkedTerm)).toBe(name);
+        const inView = await sphere.evaluate((el) => {
+          const r = el.shadowRoot!.querySelector('canvas')!.getBoundingClientRect();
+          return r.top >= 0 && r.bottom <= innerHeight && r.left >= 0 && r.right <= innerWidth;
+        });
+        expect(inView, `the sphere is in view while "${name}" (factor ${i + 1}) is hovered`).toBe(true);
+      }
+    });
+  });
+}

@@ -20,7 +20,7 @@ export interface TextBox {
  * text), from Range.getClientRects: the glyphs' boxes, one per line, not the element's box, so a
  * label whose element is wide but whose text is short is measured by its text. Skipped: text
  * that is not rendered (display: none, visibility hidden, zero size) and screen-reader-only text
- * (clipped to 1 px).
+ * (.sr-only, or any element clipped to 1 px).
  */
 export async function leafTextBoxes(page: Page): Promise<TextBox[]> {
   return page.evaluate(() => {
@@ -39,6 +39,9 @@ export async function leafTextBoxes(page: Page): Promise<TextBox[]> {
         if (!text || !parent) continue;
         const style = getComputedStyle(parent);
         if (style.visibility !== 'visible' || parent.closest('.sr-only, option, style, script, title')) continue;
+        // Clipped to a pixel for screen readers only (the visually hidden pattern, whatever its class).
+        const box = parent.getBoundingClientRect();
+        if (box.width <= 1 || box.height <= 1) continue;
         const range = document.createRange();
         range.selectNodeContents(t);
         node++;
