@@ -18,4 +18,4 @@ export {
   type LutCursorReadout,
   type PixelReadout,
 } from './ibl/element';
-export { PbrPlayground, type PlaygroundError, type PlaygroundReadout } from './playground/element';
+export { PbrPlayground, type PlaygroundError, type PlaygroundReadout, type PlaygroundTimings } from './playground/element';

@@ -132,6 +132,31 @@ test.describe('<pbr-playground>', () => {
     expect((await canvasPixels(page, '#pg')).hash).not.toBe(before.hash);
   });
 
+  test('the difference view: black where yours equals the reference, coloured where it does not, with its scale', async ({ page }) => {
+    /** RGB at the centre of the right-hand sphere (3/4 across, half way down), and the brightest channel of the right half. */
+    const right = () =>
+      page.evaluate(() => {
+        const canvas = document.querySelector('#pg')!.shadowRoot!.querySelector('canvas')!;
+        const ctx = canvas.getContext('2d')!;
+        const c = ctx.getImageData(Math.floor(canvas.width * 0.75), Math.floor(canvas.height / 2), 1, 1).data;
+        const half = ctx.getImageData(Math.ceil(canvas.width / 2), 0, Math.floor(canvas.width / 2), canvas.height).data;
+        let brightest = 0;
+        for (let i = 0; i < half.length; i += 4) brightest = Math.max(brightest, half[i]!, half[i + 1]!, half[i + 2]!);
+        return { centre: [c[0]!, c[1]!, c[2]!], brightest };
+      });
+    await page.evaluate(() => ((document.querySelector('#pg') as unknown as { compare: string }).compare = 'difference'));
+    await waitIdle(page);
+    await expect(page.locator('#pg').locator('.scale')).toBeVisible();
+    // The library's own text: the difference is exactly 0, the bottom of the scale, black (not the #1c1e22 backdrop).
+    expect((await right()).centre).toEqual([0, 0, 0]);
+    const r = await compileText(page, [...D_GGX_LINES.slice(0, 4), '  return 4.0 * k * k * INV_PI;', '}'].join('\n'));
+    expect(r.measures!.maxDifference).toBeGreaterThan(0);
+    await waitIdle(page);
+    // The scale is fitted to the largest difference: its pixels reach the top colours (red is 255).
+    expect((await right()).brightest).toBeGreaterThan(200);
+    await expect(page.locator('#pg').locator('.scale-text')).toContainText('0 to');
+  });
+
   test('a bad annotation is a note at its line and makes no control', async ({ page }) => {
     const annotated = 'uniform float uScale; // @slider 2 0 1 "Scale"';
     const r = await compileText(page, [annotated, ...D_GGX_LINES].join('\n'));

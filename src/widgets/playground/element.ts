@@ -47,16 +47,12 @@ import { buildControlPanel, type Control, fieldset, schemaControl, selectControl
 import { defineWidget, PbrElement } from '../base/element';
 import { RendererHandle } from '../base/renderer';
 import { widgetStyles } from '../base/styles';
+import { CHECK_DEBOUNCE_MS, COMPILE_DEBOUNCE_MS } from './constants';
 import { type EditorProblem, GlslEditor } from './editor';
 import { EXERCISE_IDS, type Exercise, exerciseById } from './exercises/index';
 import { forgetText, loadPassed, loadText, savePassed, saveText } from './storage';
 import STYLES from './styles.css?inline';
 import { PLAYGROUND_TEMPLATE } from './template';
-
-/** Quiet time after a keystroke before the text is compiled (a typing burst compiles once). */
-export const COMPILE_DEBOUNCE_MS = 300;
-/** Quiet time after a good compile before the checks run (they draw many probe passes). */
-export const CHECK_DEBOUNCE_MS = 500;
 
 /** What the playground starts from without an exercise or a script: the library's own D_GGX. */
 export function defaultStartText(): string {
@@ -103,6 +99,21 @@ export interface PlaygroundReadout {
   compiles: number;
   /** Compile runs finished so far, good or not (tests wait on it). */
   attempts: number;
+  /** Milliseconds of the last runs (performance.now() times for the `...At` ones), for the benchmark. */
+  timings: PlaygroundTimings;
+}
+
+export interface PlaygroundTimings {
+  /** The driver's compile and link of the last text (./program.ts checkCompile). */
+  driverMs: number;
+  /** three.js building its program of the last good text. */
+  threeMs: number;
+  /** The last draw: both spheres, the composite and the read-back. */
+  drawMs: number;
+  /** The last check run. */
+  checksMs: number;
+  /** When the first picture of the last good text was drawn. */
+  pictureAt: number;
 }
 
 const DIFFERENCE_SCALES = [1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.3, 1, 3, 10];
@@ -164,9 +175,12 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
     replaced: [],
     compiles: 0,
     attempts: 0,
+    timings: { driverMs: 0, threeMs: 0, drawMs: 0, checksMs: 0, pictureAt: 0 },
   };
   private own: { store: ParamStore<Schema>; controls: Annotated[]; key: string } | null = null;
   private differenceScale = 0.1;
+  /** A new reader material waits for its first draw. */
+  private newPicture = false;
 
   constructor() {
     super();
@@ -207,6 +221,7 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
       errors: this.state.errors.map((e) => ({ ...e })),
       checks: this.state.checks.map((c) => ({ ...c })),
       measures: this.view.measures ? { ...this.view.measures } : null,
+      timings: { ...this.state.timings },
     };
   }
 
@@ -237,7 +252,14 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
 
   /** RenderClient: both spheres and the composite, with the shared renderer. */
   draw(renderer: WebGLRenderer, width: number, height: number): void {
+    const start = performance.now();
     this.view.draw(renderer, width, height);
+    const end = performance.now();
+    this.state.timings.drawMs = end - start;
+    if (this.newPicture) {
+      this.newPicture = false;
+      this.state.timings.pictureAt = end;
+    }
     this.afterDraw();
   }
 
@@ -338,17 +360,22 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
       }
       const renderer = page.renderer;
       const gl = renderer.getContext() as WebGL2RenderingContext;
+      const started = performance.now();
       const result = await checkCompile(gl, build.vertex, build.fragment);
+      const checked = performance.now();
       if (seq !== this.compileSeq) return; // a newer text is on its way
       if (!result.ok) errors = readerDiagnostics(result.log, build.composed.files);
       else {
         const material = readerMaterial(`pbr-playground ${this.renderId} ${seq}`, { vertex: build.vertex, fragment: build.fragment }, this.ownUniformValues());
         await this.precompile(renderer, material);
+        this.state.timings.driverMs = checked - started;
+        this.state.timings.threeMs = performance.now() - checked;
         if (seq !== this.compileSeq) {
           material.dispose();
           return;
         }
         this.view.setReader(material, build.variant);
+        this.newPicture = true;
         this.renderer.invalidate();
         this.finishCompile(seq, [], warnings, annotations.problems, true, build.composed.replaced);
         this.scheduleChecks(text);
@@ -450,9 +477,11 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
     const gl = page.renderer.getContext() as WebGL2RenderingContext;
     this.els.compileStatus.textContent = 'Compiled; checking…';
     let results: CheckResult[];
+    const started = performance.now();
     try {
       const { runChecks } = await import('../../gl/playground/checks');
       results = await runChecks(gl, exercise, text);
+      this.state.timings.checksMs = performance.now() - started;
     } catch (error) {
       results = [
         {
