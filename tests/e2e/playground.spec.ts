@@ -7,7 +7,7 @@
  */
 import { expect, type Page, test } from '@playwright/test';
 import type { PlaygroundReadout } from '../../src/widgets/playground/element.ts';
-import { canvasPixels, captureConsole, contextCounts, countContexts, expectRendered, seriousAxeViolations, waitIdle } from './helpers';
+import { canvasPixels, captureConsole, contextCounts, countContexts, expectRendered, seriousAxeViolations, stats, waitIdle } from './helpers';
 
 const FIXTURE = '/tests/e2e/fixtures/playground.html';
 
@@ -242,6 +242,33 @@ test.describe('<pbr-playground>', () => {
     await expect(diff).toHaveAttribute('aria-pressed', 'true');
     await expect(page.locator('#pg').locator('.cm-changedLine').first()).toBeVisible();
   });
+});
+
+test("a lost WebGL context comes back: the reader's sphere draws the same picture and a new text still compiles", async ({ page }) => {
+  test.setTimeout(120_000);
+  await page.goto(FIXTURE);
+  await page.evaluate(() => localStorage.clear());
+  await page.reload();
+  const scaled = [...D_GGX_LINES.slice(0, 4), '  return 3.0 * k * k * INV_PI;', '}'].join('\n');
+  await firstCompile(page);
+  const before = await compileText(page, scaled);
+  expect(before.compiled).toBe(true);
+  await page.evaluate(() => {
+    const gl = window.__pbrRenderer!.renderer.getContext();
+    (window as unknown as { __lose: WEBGL_lose_context }).__lose = gl.getExtension('WEBGL_lose_context')!;
+    (window as unknown as { __lose: WEBGL_lose_context }).__lose.loseContext();
+  });
+  await expect.poll(async () => (await stats(page)).contextLosses).toBe(1);
+  await page.evaluate(() => (window as unknown as { __lose: WEBGL_lose_context }).__lose.restoreContext());
+  await expect.poll(async () => (await stats(page)).contextRestores).toBe(1);
+  await waitIdle(page);
+  await expectRendered(page, '#pg');
+  await expectRendered(page, '#other');
+  // Redrawn on the new context from the same text: the same measured difference (one program, same inputs).
+  expect((await readout(page)).measures!.maxDifference).toBe(before.measures!.maxDifference);
+  const after = await compileText(page, D_GGX_LINES.join('\n'));
+  expect(after.compiled).toBe(true);
+  expect(after.measures!.maxDifference).toBe(0);
 });
 
 test('the playground page: every exercise listed, the exercise graded, passing remembered; no serious axe violation', async ({ page }) => {
