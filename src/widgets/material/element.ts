@@ -89,6 +89,16 @@ export class PbrMaterial extends PbrElement<MaterialSchema> implements RenderCli
     this.buildControls();
   }
 
+  /** The id of the <pbr-material> whose panel drives this one too (no panel here; what the pair compares stays). */
+  get controlsFrom(): string | null {
+    return this.getAttribute('controls-from');
+  }
+
+  set controlsFrom(id: string | null) {
+    if (id === null) this.removeAttribute('controls-from');
+    else this.setAttribute('controls-from', id);
+  }
+
   /** The sphere drawn again at EXPORT_SCALE (the draw of a frame, at twice the pixels). */
   override get exports(): WidgetExports {
     return { image: async () => this.renderer.snapshot(EXPORT_SCALE) };
