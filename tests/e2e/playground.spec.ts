@@ -7,6 +7,8 @@
  */
 import { expect, type Page, test } from '@playwright/test';
 import type { PlaygroundReadout } from '../../src/widgets/playground/element.ts';
+import { decodeLink } from '../../src/state/link';
+import { fragmentState } from '../../src/site/page-links';
 import { canvasPixels, captureConsole, contextCounts, countContexts, expectRendered, seriousAxeViolations, stats, waitIdle } from './helpers';
 
 const FIXTURE = '/tests/e2e/fixtures/playground.html';
@@ -130,6 +132,40 @@ test.describe('<pbr-playground>', () => {
     const after = await readout(page);
     expect(after.measures!.maxDifference).toBeGreaterThan(0);
     expect((await canvasPixels(page, '#pg')).hash).not.toBe(before.hash);
+  });
+
+  test("the page's link carries the text and the reader's own uniforms: a browser with nothing stored opens the same playground", async ({ page, browser }) => {
+    const text = [
+      'uniform float uScale; // @slider 0 2 1 "NDF scale"',
+      ...D_GGX_LINES.slice(0, 4),
+      '  return saturateMediump(k * k * INV_PI) * uScale;',
+      '}',
+    ].join('\n');
+    await compileText(page, text);
+    const slider = page.locator('#pg').getByLabel('NDF scale');
+    await slider.focus();
+    await page.keyboard.press('End');
+    // The fragment follows the reader (after its pause): the text and the slider are in it.
+    await expect
+      .poll(async () => {
+        const state = decodeLink(fragmentState(await page.evaluate(() => location.hash)) ?? '');
+        const x = state.ok ? state.state.w.find((e) => e.k === 'pg')?.x : undefined;
+        return x ? [x.source, x['uniform.uScale']] : null;
+      })
+      .toEqual([text, 2]);
+    // A new browser context has storage of its own, empty: what it shows came from the link.
+    const fresh = await browser.newContext();
+    try {
+      const other = await fresh.newPage();
+      await other.goto(page.url());
+      await other.waitForFunction(() => (document.querySelector('#pg') as unknown as { source?: string } | null)?.source?.includes('uScale'), null, {
+        timeout: 60_000,
+      });
+      expect(await other.evaluate(() => (document.querySelector('#pg') as unknown as { source: string }).source)).toBe(text);
+      await expect(other.locator('#pg').getByLabel('NDF scale')).toHaveValue('2');
+    } finally {
+      await fresh.close();
+    }
   });
 
   test('the difference view: black where yours equals the reference, coloured where it does not, with its scale', async ({ page }) => {

@@ -42,6 +42,7 @@ import {
   type PlaygroundParams,
   type PlaygroundSchema,
 } from '../../state/playground';
+import type { LinkValue } from '../../state/link';
 import { type ParamChange, ParamStore, type Schema } from '../../state/schema';
 import { buildControlPanel, type Control, fieldset, schemaControl, selectControls } from '../base/controls';
 import { defineWidget, PbrElement } from '../base/element';
@@ -53,6 +54,10 @@ import { EXERCISE_IDS, type Exercise, exerciseById } from './exercises/index';
 import { forgetText, loadPassed, loadText, savePassed, saveText } from './storage';
 import STYLES from './styles.css?inline';
 import { PLAYGROUND_TEMPLATE } from './template';
+
+/** The link's names for the reader's text and (with the uniform's name after it) its own uniforms. */
+const LINK_SOURCE = 'source';
+const LINK_UNIFORM_PREFIX = 'uniform.';
 
 /** What the playground starts from without an exercise or a script: the library's own D_GGX. */
 export function defaultStartText(): string {
@@ -181,6 +186,10 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
   private differenceScale = 0.1;
   /** A new reader material waits for its first draw. */
   private newPicture = false;
+  /** A link's values for the reader's own uniforms, until the text that declares them is parsed. */
+  private linkedUniforms: Record<string, unknown> = {};
+  /** A link's text, until the editor exists. */
+  private linkedSource: string | null = null;
 
   constructor() {
     super();
@@ -285,7 +294,7 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
     this.editor = new GlslEditor({
       parent: this.els.editorHost,
       root: this.root,
-      text: stored ?? this.startText,
+      text: this.linkedSource ?? stored ?? this.startText,
       label: this.exercise ? `GLSL editor: ${this.exercise.title}` : 'GLSL editor',
       describedBy: 'editor-help',
       onChange: (text) => this.textChanged(text),
@@ -320,6 +329,8 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
     this.saveTimer = setTimeout(() => {
       if (text === this.startText) forgetText(this.scope);
       else saveText(this.scope, text);
+      // After the pause, not per keystroke: a page's link and an embedding page follow the text.
+      this.fireChange(LINK_SOURCE, text, 'keyboard');
     }, COMPILE_DEBOUNCE_MS);
     clearTimeout(this.compileTimer);
     this.els.compileStatus.textContent = 'Editing…';
@@ -545,6 +556,51 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
     this.els.hint.hidden = false;
   }
 
+  // ---- the link -------------------------------------------------------------------------------
+
+  /**
+   * In a link: the reader's text where it differs from the start, and the values of the
+   * reader's own uniforms that differ from their annotated defaults (`uniform.<name>`).
+   */
+  protected override linkExtras(): Record<string, LinkValue> | null {
+    const x: Record<string, LinkValue> = {};
+    if (this.editor && this.source !== this.startText) x[LINK_SOURCE] = this.source;
+    for (const c of this.own?.controls ?? []) {
+      const value = this.own!.store.values[c.uniform] as LinkValue;
+      if (value !== c.param.default) x[`${LINK_UNIFORM_PREFIX}${c.uniform}`] = value;
+    }
+    return Object.keys(x).length ? x : null;
+  }
+
+  /**
+   * A link's text replaces the editor's (it is compiled as typing would be); its uniform values
+   * go through the annotation's schema when the text declaring them has been read, as a
+   * control's would.
+   */
+  protected override applyLinkExtras(extras: Readonly<Record<string, unknown>>): string[] {
+    const bad: string[] = [];
+    for (const [name, value] of Object.entries(extras)) {
+      if (name === LINK_SOURCE && typeof value === 'string') this.setLinkedSource(value);
+      else if (name.startsWith(LINK_UNIFORM_PREFIX)) this.linkedUniforms[name.slice(LINK_UNIFORM_PREFIX.length)] = value;
+      else bad.push(name);
+    }
+    this.applyLinkedUniforms();
+    return bad;
+  }
+
+  private setLinkedSource(text: string): void {
+    if (this.editor) this.editor.setText(text);
+    else this.linkedSource = text;
+  }
+
+  /** Linked values for uniforms the current text already declares: its controls are made again with them. */
+  private applyLinkedUniforms(): void {
+    const own = this.own;
+    if (!own || !own.controls.some((c) => c.uniform in this.linkedUniforms)) return;
+    this.own = { ...own, key: '' };
+    this.updateOwnControls(own.controls);
+  }
+
   // ---- the reader's own controls -------------------------------------------------------------
 
   private updateOwnControls(controls: Annotated[]): void {
@@ -557,7 +613,9 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
     for (const c of controls) {
       const before = previous?.controls.find((p) => p.uniform === c.uniform && p.kind === c.kind);
       if (before) store.set(c.uniform, previous!.store.values[c.uniform], 'property');
+      if (c.uniform in this.linkedUniforms) store.set(c.uniform, this.linkedUniforms[c.uniform], 'link');
     }
+    this.linkedUniforms = {};
     store.onChange(() => this.applyToView());
     this.own = { store, controls, key };
     const host = this.els.own;
@@ -566,6 +624,7 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
       const control = schemaControl(store, c.uniform, 'own', (value) => {
         store.set(c.uniform, value, 'control');
         control.sync();
+        this.fireChange(`${LINK_UNIFORM_PREFIX}${c.uniform}`, store.values[c.uniform], 'control');
       });
       return control.row;
     });

@@ -7,6 +7,8 @@ import { deflateRawSync } from 'node:zlib';
 import { describe, expect, it } from 'vitest';
 import { MAX_LINK_CHARS, MAX_STATE_BYTES, decodeLink, encodeLink, fromBase64Url, toBase64Url, type LinkState } from '../../../src/state/link';
 import { WIDGET_SCHEMAS, allOtherValues } from '../../support/params';
+import { PLAYGROUND_SCHEMA } from '../../../src/state/playground';
+import { exerciseById } from '../../../src/widgets/playground/exercises/index';
 
 const fullState = (): LinkState => ({
   w: Object.entries(WIDGET_SCHEMAS).map(([t, schema]) => ({ t, k: `${t}:1`, p: allOtherValues(schema) })),
@@ -39,6 +41,38 @@ describe('state links: round trip', () => {
     console.info(`fullest five-widget state: ${text.length} characters`);
     expect(text.length).toBeLessThan(1000);
     expect(text.length).toBeLessThan(MAX_LINK_CHARS);
+  });
+
+  it('keeps a playground: every parameter, its text and its own uniforms', () => {
+    const entry = {
+      t: 'pbr-playground',
+      k: 'pg',
+      p: allOtherValues(PLAYGROUND_SCHEMA),
+      x: { source: 'uniform float uScale; // @slider 0 2 1 "Scale"\nfloat D_GGX(float NdotH, float NxH2, float alpha) { return 0.0; }', 'uniform.uScale': 1.5 },
+    };
+    expect(decodeLink(encodeLink({ w: [entry], f: 'pg' }))).toEqual({ ok: true, state: { w: [entry], f: 'pg' } });
+  });
+
+  it('stays short enough for a QR code: the longest realistic state, a 40-line shader beside every other widget changed', () => {
+    // The playground's longest starter text, grown to 40 lines with the reader's own comments
+    // (what an edited exercise looks like), every playground parameter changed, two uniforms.
+    const starter = exerciseById('common-mistakes')!.solution.split('\n');
+    const lines = [
+      ...starter,
+      ...Array.from({ length: Math.max(0, 40 - starter.length) }, (_, i) => `// note ${i + 1}: tried roughness ${(0.1 * i).toFixed(1)} here`),
+    ].slice(0, 40);
+    expect(lines).toHaveLength(40);
+    const playground = {
+      t: 'pbr-playground',
+      k: 'pg',
+      p: allOtherValues(PLAYGROUND_SCHEMA),
+      x: { source: lines.join('\n'), 'uniform.uA': 0.25, 'uniform.uTint': '#ff8800' },
+    };
+    const text = encodeLink({ ...fullState(), w: [...fullState().w, playground] });
+    // Reported, and bounded: a QR code (version 40, level L) holds 2,953 bytes; the link must fit
+    // one with room for the page's URL (under 200 characters).
+    console.info(`a 40-line playground beside five changed widgets: ${text.length} characters`);
+    expect(text.length).toBeLessThan(2953 - 200);
   });
 
   it('reads what Node writes: raw DEFLATE and base64url are the standard ones', () => {
