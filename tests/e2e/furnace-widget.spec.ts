@@ -338,8 +338,10 @@ test('bad attributes are clamped or refused with a visible message and a console
 });
 
 test.describe('screenshots', () => {
+  // Both sum their ground truth to the end (1,024 and 256 samples a pixel) before the picture is
+  // taken: a minute or two on SwiftShader, more on a busy machine; the limit only catches a hang.
   test('default furnace (as in lesson 2)', async ({ page }) => {
-    test.setTimeout(120_000);
+    test.setTimeout(300_000);
     await page.setViewportSize({ width: 800, height: 1000 });
     await open(page, '');
     await waitIdle(page);
@@ -347,7 +349,7 @@ test.describe('screenshots', () => {
   });
 
   test('heat map with compensation', async ({ page }) => {
-    test.setTimeout(120_000);
+    test.setTimeout(300_000);
     await page.setViewportSize({ width: 800, height: 1000 });
     await open(page, 'view=heat-map&multi-scatter&samples=256');
     await waitIdle(page);

@@ -1,6 +1,7 @@
 /**
  * Every lesson, as a reader meets it: the page loads with no console error, every widget on it
- * (<pbr-material>, <pbr-lobe>, <pbr-energy>, <pbr-furnace>, <pbr-ibl>) is scrolled into view
+ * (<pbr-material>, <pbr-lobe>, <pbr-energy>, <pbr-furnace>, <pbr-ibl>, <pbr-playground>, whose
+ * exercise starter compiles) is scrolled into view
  * (out-of-view widgets are not drawn) and shows no bad-input message (a wrong attribute in a
  * lesson shows up here), every <pbr-material> renders, there is one WebGL context whenever the
  * page has any widget, and axe-core finds no serious or critical violation. The lesson's first
@@ -15,7 +16,7 @@ import { captureConsole, contextCounts, countContexts, expectRendered, seriousAx
 const ROOT = path.resolve(import.meta.dirname, '../..');
 const lessons = listLessons(path.join(ROOT, 'lessons'), ROOT);
 /** Every custom element of src/widgets; each exposes `messages` (its bad-input messages). */
-const WIDGET_TAGS = ['pbr-material', 'pbr-lobe', 'pbr-energy', 'pbr-furnace', 'pbr-ibl'] as const;
+const WIDGET_TAGS = ['pbr-material', 'pbr-lobe', 'pbr-energy', 'pbr-furnace', 'pbr-ibl', 'pbr-playground'] as const;
 
 /**
  * 120 s for a lesson, and 60 s more for each <pbr-ibl> or <pbr-furnace> on it: each converges a
@@ -68,6 +69,18 @@ for (const lesson of lessons) {
             return `pbr-material[data-test-index="${el.getAttribute('data-test-index')}"]`;
           });
           await expectRendered(page, sel);
+        }
+        if (tag === 'pbr-playground') {
+          // An exercise's starter has mistakes to find, but it compiles: the reader starts from a picture.
+          await w.evaluate(
+            (el) =>
+              new Promise<void>((resolve) => {
+                const poll = () => ((el as unknown as { readout: { attempts: number } }).readout.attempts > 0 ? resolve() : setTimeout(poll, 100));
+                poll();
+              }),
+          );
+          const r = await w.evaluate((el) => (el as unknown as { readout: { compiled: boolean; errors: unknown[] } }).readout);
+          expect(r.compiled, `playground ${i} of ${lesson.slug}: ${JSON.stringify(r.errors)}`).toBe(true);
         }
         const messages = await w.evaluate((el) => (el as unknown as { messages: string[] }).messages);
         expect(Array.isArray(messages), `${tag} ${i} of ${lesson.slug} exposes messages`).toBe(true);
