@@ -39,6 +39,8 @@ function offlinePlugin(): Plugin[] {
     showMaximumFileSizeToCacheInBytesWarning: true,
     workbox: {
       globPatterns: PRECACHE_GLOBS,
+      // public/screenshots/ holds the README's pictures of the site, not part of a lesson.
+      globIgnores: ['screenshots/**'],
       maximumFileSizeToCacheInBytes: PRECACHE_MAX_BYTES,
       // Updating: each build writes a new sw.js (its precache list carries every file's revision);
       // the browser compares it on the next visit, installs it, and skipWaiting + clientsClaim make it

@@ -85,10 +85,10 @@ function siteFiles(): string[] {
 
 /**
  * What the worker deliberately leaves on the server: itself and its Workbox runtime (the browser
- * keeps those with the registration), the teacher's note, and KaTeX's woff and ttf fallbacks
+ * keeps those with the registration), the teacher's note, the README's screenshots, and KaTeX's woff and ttf fallbacks
  * (every browser with service workers loads the woff2 that comes first in each @font-face).
  */
-const NOT_PRECACHED = /^(sw\.js|workbox-[\w-]+\.js|HOW-TO-OPEN\.txt|assets\/KaTeX_[\w-]+\.(woff|ttf)|\.vite\/manifest\.json)$/;
+const NOT_PRECACHED = /^(sw\.js|workbox-[\w-]+\.js|HOW-TO-OPEN\.txt|assets\/KaTeX_[\w-]+\.(woff|ttf)|\.vite\/manifest\.json|screenshots\/[\w-]+\.png)$/;
 
 /** Wait until the service worker controls the page: installed, its precache filled, activated and claimed. */
 async function waitControlled(page: Page): Promise<string> {

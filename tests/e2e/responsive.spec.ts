@@ -34,10 +34,11 @@ const LONG_TASK_MS = 100;
 const LONG_TASK_BAR_MS = 2 * LONG_TASK_MS;
 
 /**
- * The CPU probe's median time on this machine when nothing else runs (2 cores, 2026-12-17):
- * the speed LONG_TASK_MS was set at.
+ * The CPU probe's median on this machine at its fastest (2 cores, 2026-12-17: medians of 36 to
+ * 43 ms at the best moments, 53 to 118 ms at others, busy or not: the machine's speed itself
+ * varies), the speed LONG_TASK_MS was set at.
  */
-const PROBE_QUIET_MS = 36;
+const PROBE_QUIET_MS = 40;
 
 /**
  * How many times slower than PROBE_QUIET_MS a fixed piece of JavaScript runs on the page's main
@@ -48,7 +49,8 @@ async function cpuSlowdown(page: Page): Promise<number> {
   const runs = await page.evaluate(() => {
     const times: number[] = [];
     const data = new Float64Array(1 << 16);
-    for (let run = 0; run < 5; run++) {
+    // Six runs; the first warms the JIT up and is dropped.
+    for (let run = 0; run < 6; run++) {
       const t0 = performance.now();
       let acc = 0;
       for (let pass = 0; pass < 20; pass++) {
@@ -59,7 +61,7 @@ async function cpuSlowdown(page: Page): Promise<number> {
       }
       times.push(performance.now() - t0 + (acc === Number.POSITIVE_INFINITY ? 1 : 0));
     }
-    return times.sort((a, b) => a - b);
+    return times.slice(1).sort((a, b) => a - b);
   });
   return Math.max(1, runs[2]! / PROBE_QUIET_MS);
 }

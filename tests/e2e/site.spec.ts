@@ -120,10 +120,13 @@ test.describe('vite build', () => {
     const outDir = testInfo.outputPath('dist');
     await build({ root: ROOT, logLevel: 'error', build: { outDir, emptyOutDir: true } });
     const lessons = listLessons(path.join(ROOT, 'lessons'), ROOT);
-    for (const l of lessons) expect(existsSync(path.join(outDir, 'lessons', `${l.slug}.html`)), l.slug).toBe(true);
+    // Published lessons are built and listed; drafts (00-sample) are served in dev only.
+    for (const l of lessons) expect(existsSync(path.join(outDir, 'lessons', `${l.slug}.html`)), l.slug).toBe(!l.draft);
+    expect(lessons.some((l) => l.draft)).toBe(true);
     const index = readFileSync(path.join(outDir, 'index.html'), 'utf8');
     for (const l of lessons.filter((x) => !x.draft)) expect(index).toContain(`href="lessons/${l.slug}.html"`);
-    const sample = readFileSync(path.join(outDir, 'lessons', '00-sample.html'), 'utf8');
+    // Lesson 2 has display math.
+    const sample = readFileSync(path.join(outDir, 'lessons', '02-energy-conservation.html'), 'utf8');
     expect(sample).toContain('class="katex-display"');
     expect(sample).toMatch(/<script type="module" crossorigin src="\.\.\/assets\/lesson-page-[\w-]+\.js">/);
     const assets = readdirSync(path.join(outDir, 'assets'));
