@@ -13,6 +13,20 @@ export function percent(x: number, decimals = 1): string {
   return `${(100 * x).toFixed(decimals)}%`;
 }
 
+/**
+ * x.toFixed(decimals), without the "-0.0" a tiny negative rounds to (a read-out that says the
+ * mirror is at -0.0 degrees reads as a different direction from 0.0).
+ */
+export function fixed(x: number, decimals = 1): string {
+  const s = x.toFixed(decimals);
+  return /^-0(\.0*)?$/.test(s) ? s.slice(1) : s;
+}
+
+/** An angle in degrees, to `decimals` places, with its unit. */
+export function degrees(x: number, decimals = 1): string {
+  return `${fixed(x, decimals)}°`;
+}
+
 /** A signed number with an explicit sign and a real minus. */
 export function signed(x: number, decimals = 1): string {
   const s = Math.abs(x).toFixed(decimals);

@@ -4,6 +4,7 @@
  * so the interactive part is not inside the image. Every number comes from the LobePlot
  * (src/plots/lobe-plot.ts, which evaluates src/brdf); this file only draws it.
  */
+import { degrees } from '../../format';
 import { MAX_VIEW_ANGLE_DEG } from '../../state/lobe';
 import { DEG_TO_RAD, type LobePlot } from '../../plots/lobe-plot';
 import { LOBE_FRAME, angleTicks, gridArcPath, placeRayLabels, polarPoint, radialAxis, radialPath, type RadialAxis } from '../../plots/polar';
@@ -170,7 +171,7 @@ export class PolarLobeView implements LobeView {
 
   private updateHandle(thetaDeg: number): void {
     const [x, y] = polarPoint(-thetaDeg * DEG_TO_RAD, LOBE_FRAME.radius);
-    setAttrs(this.handle, { cx: x, cy: y, 'aria-valuenow': thetaDeg, 'aria-valuetext': `${thetaDeg.toFixed(1)}° from the normal` });
+    setAttrs(this.handle, { cx: x, cy: y, 'aria-valuenow': thetaDeg, 'aria-valuetext': `${degrees(thetaDeg, 1)} from the normal` });
     setAttrs(this.hit, { x2: x, y2: y });
   }
 }

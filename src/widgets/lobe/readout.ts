@@ -3,7 +3,7 @@
  * from, and the words: the readout line under the plot, the legend entries, the polar plot's
  * title and description, and the 3D canvas's text alternative. Pure text, no DOM.
  */
-import { escapeHtml, sig, signed } from '../../format';
+import { degrees, escapeHtml, sig, signed } from '../../format';
 import { describeModel, lobeReadout, RAD_TO_DEG, type LobePlot, type LobeReadout } from '../../plots/lobe-plot';
 import { radialAxis } from '../../plots/polar';
 import { signedIncidenceAngle, type LobeMesh } from '../../plots/lobe3d';
@@ -40,15 +40,15 @@ function quantityWords(quantity: LobeReadout['quantity']): string {
 export function readoutHtml(plot: LobePlot): string {
   const r = lobeReadout(plot);
   const parts = [
-    `θv <strong>${r.theta.toFixed(1)}°</strong>`,
-    `mirror <strong>${r.mirror.toFixed(1)}°</strong>`,
-    `peak <strong>${r.main.peak.angle.toFixed(1)}°</strong> (${sig(r.main.peak.value)} ${UNIT})`,
+    `θv <strong>${degrees(r.theta, 1)}</strong>`,
+    `mirror <strong>${degrees(r.mirror, 1)}</strong>`,
+    `peak <strong>${degrees(r.main.peak.angle, 1)}</strong> (${sig(r.main.peak.value)} ${UNIT})`,
     `specular peak ${signed(r.main.offSpecular)}° from the mirror`,
   ];
   if (r.main.directionalAlbedo !== null) parts.push(`E(n·v) <strong>${r.main.directionalAlbedo.toFixed(3)}</strong>`);
   let html = parts.join(' · ');
   if (r.compare) {
-    html += `<br>${escapeHtml(r.compare.model)}: peak <strong>${r.compare.peak.angle.toFixed(1)}°</strong> (${sig(r.compare.peak.value)} ${UNIT})`;
+    html += `<br>${escapeHtml(r.compare.model)}: peak <strong>${degrees(r.compare.peak.angle, 1)}</strong> (${sig(r.compare.peak.value)} ${UNIT})`;
     if (r.compare.directionalAlbedo !== null) html += ` · E(n·v) <strong>${r.compare.directionalAlbedo.toFixed(3)}</strong>`;
   }
   return html;
@@ -84,16 +84,16 @@ export function legendElements(plot: LobePlot): HTMLLIElement[] {
 /** The polar plot's title and description, which follow the state. */
 export function polarText(plot: LobePlot, state: LobeViewState): { title: string; desc: string } {
   const r = lobeReadout(plot);
-  const where = r.phi === 0 ? 'in the plane of incidence' : `in the slice at φ = ${r.phi.toFixed(0)}° from the plane of incidence`;
+  const where = r.phi === 0 ? 'in the plane of incidence' : `in the slice at φ = ${degrees(r.phi, 0)} from the plane of incidence`;
   const sentences = [
     `Polar plot, ${state.scale} radial scale up to ${sig(radialAxis(state.scale, plot.max, 1).domain[1])} per steradian; the normal points up.`,
-    `View direction at ${r.theta.toFixed(1)}° from the normal; roughness ${r.roughness.toFixed(2)}, metallic ${r.metallic.toFixed(2)}, albedo ${r.albedoHex}.`,
-    `The total peaks at ${r.main.peak.angle.toFixed(1)}° with ${sig(r.main.peak.value)} per steradian; the mirror direction${r.phi === 0 ? '' : ' (projected)'} is at ${r.mirror.toFixed(1)}°, the specular peak ${signed(r.main.offSpecular)}° from it.`,
+    `View direction at ${degrees(r.theta, 1)} from the normal; roughness ${r.roughness.toFixed(2)}, metallic ${r.metallic.toFixed(2)}, albedo ${r.albedoHex}.`,
+    `The total peaks at ${degrees(r.main.peak.angle, 1)} with ${sig(r.main.peak.value)} per steradian; the mirror direction${r.phi === 0 ? '' : ' (projected)'} is at ${degrees(r.mirror, 1)}, the specular peak ${signed(r.main.offSpecular)}° from it.`,
   ];
   if (r.main.directionalAlbedo !== null) sentences.push(`Directional albedo E(n·v) = ${r.main.directionalAlbedo.toFixed(3)}.`);
   if (r.compare)
-    sentences.push(`Compared with ${r.compare.model}: its total peaks at ${r.compare.peak.angle.toFixed(1)}° with ${sig(r.compare.peak.value)} per steradian.`);
-  if (state.pickedLight !== null) sentences.push(`The picked light direction is at ${(state.pickedLight * RAD_TO_DEG).toFixed(1)}°.`);
+    sentences.push(`Compared with ${r.compare.model}: its total peaks at ${degrees(r.compare.peak.angle, 1)} with ${sig(r.compare.peak.value)} per steradian.`);
+  if (state.pickedLight !== null) sentences.push(`The picked light direction is at ${degrees(state.pickedLight * RAD_TO_DEG, 1)}.`);
   return { title: `BRDF lobe: ${quantityWords(r.quantity)} ${where}, ${r.main.model}`, desc: sentences.join(' ') };
 }
 
@@ -103,12 +103,12 @@ export function view3dLabel(plot: LobePlot, state: LobeViewState, mesh: LobeMesh
   const d = mesh.peak.direction;
   const inPlane = signedIncidenceAngle(d);
   const where = Number.isNaN(inPlane)
-    ? `${(Math.acos(Math.min(1, d[2])) * RAD_TO_DEG).toFixed(0)}° from the normal at azimuth ${(Math.atan2(d[1], d[0]) * RAD_TO_DEG).toFixed(0)}°`
-    : `${(inPlane * RAD_TO_DEG).toFixed(0)}° from the normal in the plane of incidence`;
+    ? `${degrees(Math.acos(Math.min(1, d[2])) * RAD_TO_DEG, 0)} from the normal at azimuth ${degrees(Math.atan2(d[1], d[0]) * RAD_TO_DEG, 0)}`
+    : `${degrees(inPlane * RAD_TO_DEG, 0)} from the normal in the plane of incidence`;
   return (
     `3D BRDF lobe: ${quantityWords(r.quantity)} over the hemisphere, ${state.scale} scale, coloured by value, ${r.main.model}; ` +
-    `roughness ${r.roughness.toFixed(2)}, metallic ${r.metallic.toFixed(2)}, view angle ${r.theta.toFixed(1)}°; ` +
+    `roughness ${r.roughness.toFixed(2)}, metallic ${r.metallic.toFixed(2)}, view angle ${degrees(r.theta, 1)}; ` +
     `peak toward ${where} with ${sig(mesh.peak.value)} per steradian; arrows show n, v and the mirror direction; ` +
-    `camera azimuth ${camera.azimuth.toFixed(0)}°, elevation ${camera.elevation.toFixed(0)}°.`
+    `camera azimuth ${degrees(camera.azimuth, 0)}, elevation ${degrees(camera.elevation, 0)}.`
   );
 }
