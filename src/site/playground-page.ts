@@ -1,10 +1,10 @@
-/** Entry of the playground page: page chrome, the widgets, the exercise list and ?exercise=<id>. */
+/** Entry of the playground page: page chrome, the widgets it has (loaded on demand), the exercise list and ?exercise=<id>. */
 import './projector';
 import './page.css';
 import './print.css';
 import './offline';
 import { EXERCISES, exerciseById } from '../widgets/playground/exercises/index';
-import '../widgets/index';
+import { defineWidgetsOnDemand } from '../widgets/on-demand';
 import { installPageLinks } from './page-links';
 
 function listExercises(): void {
@@ -29,4 +29,5 @@ function applyExerciseParam(): void {
 
 listExercises();
 applyExerciseParam();
-installPageLinks(new URL('.', location.href));
+// A link's state is applied once the page's widgets are defined.
+void defineWidgetsOnDemand().then(() => installPageLinks(new URL('.', location.href)));
