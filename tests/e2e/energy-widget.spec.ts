@@ -46,7 +46,11 @@ async function panel(page: Page, kind: 'albedo' | 'average') {
 /** Inverse axis maps from the tick labels a person reads (y ticks end-anchored, x ticks centred). */
 function axesFromTicks(texts: { label: string; x: number; y: number; anchor: string | null }[]) {
   const numeric = texts.filter((t) => t.label !== '' && Number.isFinite(Number(t.label)));
-  const yT = numeric.filter((t) => t.anchor === 'end').sort((a, b) => Number(a.label) - Number(b.label));
+  // The y labels end at the left axis (one x for all); the x axis's last label also ends (at the
+  // plot's right edge, below it), and its first starts at the axis: the centred x labels are enough.
+  const ends = numeric.filter((t) => t.anchor === 'end');
+  const leftAxis = Math.min(...ends.map((t) => t.x));
+  const yT = ends.filter((t) => t.x === leftAxis).sort((a, b) => Number(a.label) - Number(b.label));
   const xT = numeric.filter((t) => t.anchor === 'middle').sort((a, b) => Number(a.label) - Number(b.label));
   const lin = (p0: number, v0: number, p1: number, v1: number) => (p: number) => v0 + ((p - p0) * (v1 - v0)) / (p1 - p0);
   const x0 = xT[0]!;
