@@ -248,6 +248,13 @@ test.describe('<pbr-playground>', () => {
     await expect
       .poll(() => page.evaluate(() => (document.querySelector('#pg') as unknown as { source: string }).source))
       .toContain('saturateMediump(k * k * INV_PI);');
+    // The page's link follows the reader after its pause (300 ms): once it has, it no longer holds the text.
+    await expect
+      .poll(async () => {
+        const state = decodeLink(fragmentState(await page.evaluate(() => location.hash)) ?? '');
+        return state.ok ? (state.state.w.find((e) => e.k === 'pg')?.x?.source ?? null) : null;
+      })
+      .toBeNull();
     await page.reload();
     await firstCompile(page);
     expect(await page.evaluate(() => (document.querySelector('#pg') as unknown as { source: string }).source)).not.toContain('// kept');

@@ -30,9 +30,9 @@ interface Sizes {
   axisText: number;
   /** The lobe's total curve: its stroke width (px). */
   curveStroke: number;
-  /** <pbr-material>'s first checkbox: its width (px); 1rem, then zoomed by --pbr-control-scale. */
+  /** The first shown checkbox of a widget: its width (px); 1rem, then zoomed by --pbr-control-scale. */
   checkbox: number;
-  /** <pbr-material>'s first slider: its width (px). */
+  /** The first shown slider of a widget: its width (px). */
   slider: number;
 }
 
@@ -47,8 +47,15 @@ async function sizes(page: Page): Promise<Sizes> {
       return parseFloat(getComputedStyle(el)[prop]);
     };
     const lobe = document.querySelector('pbr-lobe')!;
-    const material = document.querySelector('pbr-material')!.shadowRoot!;
-    const width = (sel: string) => material.querySelector(sel)!.getBoundingClientRect().width;
+    // The first shown one: a lesson's widget may keep some controls behind "More controls".
+    const width = (sel: string) => {
+      const shown = [...document.querySelectorAll('pbr-material, pbr-lobe, pbr-energy')]
+        .flatMap((m) => [...m.shadowRoot!.querySelectorAll(sel)])
+        .map((el) => el.getBoundingClientRect().width)
+        .find((w) => w > 0);
+      if (shown === undefined) throw new Error(`no ${sel} shown in a widget`);
+      return shown;
+    };
     return {
       body: px(document.body, 'fontSize'),
       widgetText: px(lobe, 'fontSize'),

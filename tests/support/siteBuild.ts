@@ -20,6 +20,12 @@ function newest(p: string): number {
     .reduce((t, e) => Math.max(t, statSync(path.join(e.parentPath, e.name)).mtimeMs), 0);
 }
 
+/**
+ * The environment of a production build whoever starts it: under Vitest NODE_ENV is "test", and
+ * vite-plugin-pwa then writes its development service worker (unminified, another precache format).
+ */
+export const PRODUCTION_ENV: NodeJS.ProcessEnv = { ...process.env, NODE_ENV: 'production' };
+
 /** Everything the site build reads. */
 const SOURCES = ['src', 'shaders', 'lessons', 'public', 'index.html', 'embed.html', 'vite.config.ts', 'package-lock.json'];
 
@@ -30,5 +36,6 @@ export function buildSite(): void {
   execFileSync(process.execPath, [path.join(ROOT, 'node_modules/vite/bin/vite.js'), 'build', '--outDir', SITE, '--emptyOutDir', '--logLevel', 'warn'], {
     cwd: ROOT,
     stdio: 'inherit',
+    env: PRODUCTION_ENV,
   });
 }

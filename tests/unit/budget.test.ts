@@ -18,7 +18,7 @@ import { readFileSync, readdirSync } from 'node:fs';
 import path from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { beforeAll, expect, test } from 'vitest';
-import { ROOT, SITE, buildSite } from '../support/siteBuild';
+import { PRODUCTION_ENV, ROOT, SITE, buildSite } from '../support/siteBuild';
 import { PLOTS_OUT } from './budget/vite.config';
 
 const KB = 1000;
@@ -60,6 +60,7 @@ beforeAll(() => {
   execFileSync(process.execPath, [path.join(ROOT, 'node_modules/vite/bin/vite.js'), 'build', '--config', 'tests/unit/budget/vite.config.ts'], {
     cwd: ROOT,
     stdio: 'inherit',
+    env: PRODUCTION_ENV,
   });
   site = readBuild(SITE);
   plots = readBuild(PLOTS_OUT);

@@ -340,6 +340,8 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
   private reset(): void {
     forgetText(this.scope);
     this.editor?.setText(this.startText);
+    // A reader's action, announced at once (not after the typing pause): the page's link drops the text now.
+    this.fireChange(LINK_SOURCE, this.startText, 'control');
   }
 
   private toggleDiff(button: HTMLButtonElement): void {
