@@ -205,7 +205,16 @@ export class PageRenderer {
     }
   }
 
-  /** The shared three.js renderer (created on first use). */
+  /**
+   * Whether there is a working context to use now: makes the renderer on first use; false while
+   * the context is lost, or where the browser offers no WebGL2 (the page is then told once).
+   * Ask before `renderer` outside a draw.
+   */
+  hasContext(): boolean {
+    return !this.contextLost && this.ensureRenderer();
+  }
+
+  /** The shared three.js renderer (created on first use; throws without WebGL2: see hasContext). */
   get renderer(): THREE.WebGLRenderer {
     return this.gl ?? this.createRenderer();
   }

@@ -366,7 +366,7 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
     if (!build.ok) errors = build.diagnostics;
     else {
       const page = getPageRenderer();
-      if (page.context === 'unavailable' || page.isContextLost) {
+      if (!page.hasContext()) {
         this.finishCompile(seq, [], warnings, annotations.problems, false, build.composed.replaced);
         this.els.compileStatus.textContent = 'Not compiled: the graphics context is not available.';
         return;
@@ -486,7 +486,7 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
   private async runChecksNow(exercise: Exercise, text: string): Promise<void> {
     const seq = ++this.checkSeq;
     const page = getPageRenderer();
-    if (page.isContextLost || page.context === 'unavailable') return;
+    if (!page.hasContext()) return;
     const gl = page.renderer.getContext() as WebGL2RenderingContext;
     this.els.compileStatus.textContent = 'Compiled; checking…';
     let results: CheckResult[];
