@@ -18,8 +18,15 @@ import { leafTextBoxes, overlappingPairs, type TextBox } from './helpers/layout'
 const ROOT = path.resolve(import.meta.dirname, '../..');
 const LESSONS = listLessons(path.join(ROOT, 'lessons'), ROOT).filter((l) => !l.draft);
 
-/** Every page a reader can reach: the index, each lesson, the embed and reference pages, the benchmark page. */
-export const PAGES: readonly string[] = ['/', ...LESSONS.map((l) => `/lessons/${l.slug}.html`), '/embed.html', '/reference.html', '/playground.html', '/bench/index.html'];
+/** Every page a reader can reach: the index, each lesson, the embed, reference and playground pages, the benchmark page. */
+export const PAGES: readonly string[] = [
+  '/',
+  ...LESSONS.map((l) => `/lessons/${l.slug}.html`),
+  '/embed.html',
+  '/reference.html',
+  '/playground.html',
+  '/bench/index.html',
+];
 
 export const SCREENS = [
   { name: 'phone 390x844', viewport: { width: 390, height: 844 }, deviceScaleFactor: 3 },
