@@ -32,9 +32,10 @@ import { createTools } from './share';
 import type { WidgetExports } from './exports';
 import { unknownAttributeMessage, unknownAttributes } from './attributes';
 import { renderMessageBox, type MessageAction } from './messages';
+import { contextNotice } from './context-notice';
 import type { ContextState } from '../../gl/core/renderer';
 import { attributeText } from '../../format';
-import { setHtml } from './html';
+import { templateOf } from './html';
 
 /** Attributes some widgets share, declared once: see `static commonAttributes`. */
 export type CommonAttribute = 'compact' | 'label' | 'controls';
@@ -116,7 +117,7 @@ export abstract class PbrElement<S extends Schema> extends ReactiveElement {
     this.store = new Store(ctor.schema as S);
     this.root = this.attachShadow({ mode: 'open' });
     adoptStyles(this.root, (this.constructor as typeof ReactiveElement).elementStyles);
-    this.root.append(templateOf(ctor).content.cloneNode(true), createTools(this, ctor.schema));
+    this.root.append(templateOf(ctor, ctor.template).content.cloneNode(true), createTools(this, ctor.schema));
     this.store.onChange((change) => this.onStoreChange(change));
     this.store.onMessages(() => this.showMessages());
   }
@@ -264,8 +265,8 @@ export abstract class PbrElement<S extends Schema> extends ReactiveElement {
 
   /** The page's WebGL context was lost, gave up coming back, or works again (./renderer.ts tells). */
   contextStateChanged(state: ContextState): void {
-    const message = CONTEXT_MESSAGES[state];
-    this.messageAction = state === 'gone' && message ? { message, label: 'Start the graphics again', run: retryContext } : null;
+    const { message, action } = contextNotice(state);
+    this.messageAction = action;
     // Not setMessage: the page renderer warns once for the page, not once per widget.
     if (message) this.ownMessages.set(CONTEXT_KEY, message);
     else this.ownMessages.delete(CONTEXT_KEY);
@@ -336,35 +337,6 @@ export abstract class PbrElement<S extends Schema> extends ReactiveElement {
 const ATTRIBUTE_KEY = 'attribute:';
 const LINK_KEY = 'link';
 const CONTEXT_KEY = 'context';
-/** What every widget says about the shared WebGL context (null: nothing to say). */
-const CONTEXT_MESSAGES: Readonly<Record<ContextState, string | null>> = {
-  ok: null,
-  lost: 'The graphics context was lost; restoring…',
-  gone: 'The graphics context was lost and has not come back.',
-  unavailable: 'This picture needs WebGL2, which this browser has switched off or does not offer; the numbers and plots still work.',
-};
-
-/**
- * Start the page's graphics again (a new context). Imported when asked for: the page renderer
- * (three.js) is already loaded whenever a widget can say its context is gone, and a page of
- * plots alone never loads it.
- */
-function retryContext(): void {
-  void import('../../gl/core/renderer').then((m) => m.getPageRenderer().retry());
-}
-
-const templates = new WeakMap<object, HTMLTemplateElement>();
-
-/** The class's template element, parsed from its markup once. */
-function templateOf(ctor: PbrElementClass): HTMLTemplateElement {
-  let t = templates.get(ctor);
-  if (!t) {
-    t = document.createElement('template');
-    setHtml(t, ctor.template);
-    templates.set(ctor, t);
-  }
-  return t;
-}
 
 /**
  * Register a widget class under its tag (once: a second bundle on the page keeps the first),

@@ -8,3 +8,16 @@ import { trustedHtml } from '../../trustedTypes';
 export function setHtml(el: Element, html: string): void {
   el.innerHTML = trustedHtml(html);
 }
+
+const templates = new WeakMap<object, HTMLTemplateElement>();
+
+/** The template element of `owner` (a widget class), parsed from `markup` once. */
+export function templateOf(owner: object, markup: string): HTMLTemplateElement {
+  let t = templates.get(owner);
+  if (!t) {
+    t = document.createElement('template');
+    setHtml(t, markup);
+    templates.set(owner, t);
+  }
+  return t;
+}
