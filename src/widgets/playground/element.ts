@@ -42,6 +42,7 @@ import {
   type PlaygroundParams,
   type PlaygroundSchema,
 } from '../../state/playground';
+import { quoted } from '../../format';
 import type { LinkValue } from '../../state/link';
 import { type ParamChange, ParamStore, type Schema } from '../../state/schema';
 import { buildControlPanel, type Control, fieldset, schemaControl, selectControls } from '../base/controls';
@@ -305,7 +306,7 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
   /** Set the exercise (task, starter, hints, storage scope); with `replaceText`, show its starter (or the kept text). */
   private loadExercise(id: string | null, replaceText: boolean): void {
     const exercise = id ? exerciseById(id) : undefined;
-    this.setMessage('exercise', id && !exercise ? `exercise="${id}" is not an exercise; known: ${EXERCISE_IDS.join(', ')}.` : null);
+    this.setMessage('exercise', id && !exercise ? `exercise=${quoted(id)} is not an exercise; known: ${EXERCISE_IDS.join(', ')}.` : null);
     this.exercise = exercise ?? null;
     this.startText = exercise?.starter ?? scriptText(this) ?? defaultStartText();
     this.scope = exercise ? `exercise:${exercise.id}` : `${location.pathname}:${this.renderId}`;
