@@ -2,7 +2,10 @@
 // the reference's or the difference (right half), from the two linear float targets that
 // playground/sphere.frag wrote; exposure, tone mapping and sRGB as the material widget does
 // (color/toneMapping.glsl). Overlays on the reader's half, where uOverlay is 1:
-//   NaN or infinite -> magenta, negative (any channel) -> cyan.
+//   NaN or infinite -> magenta, negative (any channel) -> cyan, and, where uEnergyReady is 1,
+//   reflects more than arrives -> yellow stripes over the picture: the directional
+//   albedo E(n.v) of the reader's BRDF at the pixel's n.v (uEnergyTable, from
+//   src/gl/playground/energy-table.ts; the sphere's alpha is 1 + n.v) above uEnergyLimit.
 // The difference: |yours - reference| summed over the channels, in false colour (black, blue,
 // green, yellow, red at uDifferenceScale), the scale shown beside the picture.
 #include "color/toneMapping.glsl"
@@ -15,12 +18,17 @@ uniform int uToneMapping;
 uniform int uShowDifference;   // 0: the reference on the right, 1: the difference
 uniform int uOverlay;          // 1: mark NaN/Inf and negative pixels on the reader's half
 uniform float uDifferenceScale; // the difference that reaches the top of the false-colour scale
+uniform highp sampler2D uEnergyTable; // ENERGY_TABLE_SIZE x 1, red: E of the largest channel at node k
+uniform int uEnergyReady;       // 1: the table belongs to the reader's current program and sliders
+uniform float uEnergyLimit;     // ENERGY_GAIN_LIMIT (src/gl/playground/energy-lookup.ts)
 
 layout(location = 0) out highp vec4 outColor;
 
 const vec3 BACKGROUND_SRGB = vec3(0.11, 0.118, 0.133); // #1c1e22, the material widget's background
 const vec3 MARK_NONFINITE = vec3(1.0, 0.0, 1.0);
 const vec3 MARK_NEGATIVE = vec3(0.0, 1.0, 1.0);
+const vec3 MARK_ENERGY = vec3(1.0, 0.86, 0.0);
+const float MARK_ENERGY_STRIPE_PX = 4.0; // width of each stripe and each gap, device pixels
 
 bool nonFinite(vec3 c) {
   return any(isnan(c)) || any(isinf(c));
@@ -28,6 +36,21 @@ bool nonFinite(vec3 c) {
 
 vec3 display(vec3 linear) {
   return encodeSRGB(toneMap(linear * exp2(uExposure), uToneMapping));
+}
+
+// E at n.v: node k at n.v = (k / (size - 1))^2, linear between nodes (energyAt in energy-lookup.ts).
+float energyAt(float NdotV) {
+  int size = textureSize(uEnergyTable, 0).x;
+  float x = sqrt(clamp(NdotV, 0.0, 1.0)) * float(size - 1);
+  int i = min(int(floor(x)), size - 2);
+  float t = x - float(i);
+  return mix(texelFetch(uEnergyTable, ivec2(i, 0), 0).r, texelFetch(uEnergyTable, ivec2(i + 1, 0), 0).r, t);
+}
+
+// Diagonal yellow stripes: marked, with the picture still showing between them.
+vec3 markEnergy(vec3 picture) {
+  float band = floor((gl_FragCoord.x + gl_FragCoord.y) / MARK_ENERGY_STRIPE_PX);
+  return mod(band, 2.0) < 1.0 ? MARK_ENERGY : picture;
 }
 
 // Black -> blue -> green -> yellow -> red over [0, 1].
@@ -52,6 +75,7 @@ void main() {
   if (left) {
     if (uOverlay == 1 && nonFinite(yours.rgb)) outColor = vec4(MARK_NONFINITE, 1.0);
     else if (uOverlay == 1 && any(lessThan(yours.rgb, vec3(0.0)))) outColor = vec4(MARK_NEGATIVE, 1.0);
+    else if (uOverlay == 1 && uEnergyReady == 1 && energyAt(yours.a - 1.0) > uEnergyLimit) outColor = vec4(markEnergy(display(yours.rgb)), 1.0);
     else outColor = vec4(display(yours.rgb), 1.0);
     return;
   }

@@ -3,7 +3,8 @@
 // reader's text replaces (src/gl/playground/compose.ts builds the file set). Writes LINEAR
 // radiance to a float target, not display values: the composite pass
 // (playground/composite.frag) tone-maps it and marks NaN, infinite and negative pixels, which
-// a tone-mapped 8-bit picture would hide. Alpha: 1 on the surface (the background stays 0).
+// a tone-mapped 8-bit picture would hide. Alpha: 1 + n.v on the surface, so the composite's
+// energy-gain overlay knows the pixel's n.v (the background stays 0; > 0.5 is the surface).
 //   L_out = f_r(v, l) E (n.l),  E = light colour x intensity (irradiance at normal incidence).
 #define BRDF_ENERGY_LOSS_UNIFORM
 #include "brdf/evaluateBrdf.glsl"
@@ -28,5 +29,5 @@ void main() {
   vec3 v = normalize(cameraPosition - vWorldPosition);
   BrdfTerms t = evaluateTerms(m, n, v, uLightDirection);
   vec3 radiance = t.valid ? (t.diffuse + t.specular) * uLightIrradiance * t.NdotL : vec3(0.0);
-  outColor = vec4(radiance, 1.0);
+  outColor = vec4(radiance, 1.0 + clamp(dot(n, v), 0.0, 1.0));
 }

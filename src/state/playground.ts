@@ -36,10 +36,10 @@ export const PLAYGROUND_SCHEMA = {
   overlay: bool({
     name: 'overlay',
     attribute: 'overlay',
-    label: 'Mark NaN and negative pixels',
+    label: 'Mark NaN, negative and energy-gaining pixels',
     unit: '',
     default: true,
-    help: 'On your sphere: magenta where a value is NaN or infinite, cyan where one is negative.',
+    help: 'On your sphere: magenta where a value is NaN or infinite, cyan where one is negative, yellow stripes where it reflects more light than arrives (a white furnace at the pixel’s n·v).',
   }),
 } as const satisfies Schema;
 

@@ -237,6 +237,52 @@ test.describe('<pbr-playground>', () => {
     await expect(page.locator('#pg').locator('.status')).toContainText('negative');
   });
 
+  test('the energy-gain overlay: three times the reference BRDF is marked on its pixels; the reference and a white Lambert are not', async ({ page }) => {
+    /** The read-out once the energy table of the current text and sliders is in, and drawn. */
+    const withTable = async () => {
+      await page.waitForFunction(() => (document.querySelector('#pg') as unknown as { readout: PlaygroundReadout }).readout.energyTable !== null, null, {
+        timeout: 60_000,
+      });
+      await waitIdle(page);
+      return readout(page);
+    };
+    /** Pixels of the left (reader's) half in the overlay's yellow (#ffdb00, within 8-bit rounding). */
+    const yellowPixels = () =>
+      page.evaluate(() => {
+        const canvas = document.querySelector('#pg')!.shadowRoot!.querySelector('canvas')!;
+        const d = canvas.getContext('2d')!.getImageData(0, 0, Math.floor(canvas.width / 2), canvas.height).data;
+        let n = 0;
+        for (let i = 0; i < d.length; i += 4) if (d[i]! > 250 && Math.abs(d[i + 1]! - 219) <= 2 && d[i + 2]! < 5) n++;
+        return n;
+      });
+    const lobes = (specular: string, diffuse: string) =>
+      ['void brdfLobes(inout BrdfTerms t, Material m, vec3 diffuseF, float roughness) {', `  t.specular = ${specular};`, `  t.diffuse = ${diffuse};`, '}'].join(
+        '\n',
+      );
+    // The reference at the default material (a dielectric, roughness 0.4) reflects at most ~0.75 of what arrives.
+    const reference = await withTable();
+    expect(Math.max(...reference.energyTable!)).toBeLessThan(1);
+    expect(reference.measures!.energyGain).toBe(0);
+    expect(await yellowPixels()).toBe(0);
+    // Three times the reference's lobes: the red channel reflects 3 x 0.57 at normal incidence and more toward
+    // grazing, above 1 at every n.v, so every surface pixel is marked (lit or not: the furnace is light from all round).
+    await compileText(page, lobes('3.0 * t.D * t.V * t.F', '3.0 * (1.0 - diffuseF) * (1.0 - m.metallic) * m.albedo * Fd_Lambert()'));
+    const tripled = await withTable();
+    expect(Math.min(...tripled.energyTable!)).toBeGreaterThan(1.5);
+    expect(tripled.measures!.energyGain).toBe(tripled.measures!.pixels);
+    // Striped: about half the marked pixels are yellow, the others still show the picture.
+    expect(await yellowPixels()).toBeGreaterThan(tripled.measures!.pixels / 4);
+    await expect(page.locator('#pg').locator('.status')).toContainText('reflect more light than arrives');
+    // A white Lambert reflects exactly what arrives: the GPU's albedo is 1 to 1e-4 (fp32 evaluation ~1e-6, the rule
+    // exact on n.l / pi), well inside the limit of 1 + 1e-3, so nothing is marked.
+    await page.evaluate(() => ((document.querySelector('#pg') as unknown as { albedo: string }).albedo = '#ffffff'));
+    await compileText(page, lobes('vec3(0.0)', 'm.albedo * Fd_Lambert()'));
+    const lambert = await withTable();
+    for (const E of lambert.energyTable!) expect(Math.abs(E - 1)).toBeLessThan(1e-4);
+    expect(lambert.measures!.energyGain).toBe(0);
+    expect(await yellowPixels()).toBe(0);
+  });
+
   test('the text is kept across a reload; Reset brings the start back (and is kept too)', async ({ page }) => {
     const text = [...D_GGX_LINES.slice(0, 4), '  return 2.0 * k * k * INV_PI; // kept', '}'].join('\n');
     await compileText(page, text);

@@ -17,6 +17,12 @@ import type { Vec3 } from '../../brdf/vec3';
 export const NDF_QUADRATURE_ERROR_BOUND = 1e-6;
 /** Largest error of the albedo rule on the reference BRDF (measured 1.1e-5, see the unit test). */
 export const ALBEDO_QUADRATURE_ERROR_BOUND = 2e-5;
+/**
+ * How far above 1 a measured albedo may be and still count as conserving energy: 50x
+ * ALBEDO_QUADRATURE_ERROR_BOUND, with fp32 evaluation's ~1e-6 (the reasoning is in checks.ts).
+ * The white-furnace check and the playground's energy-gain overlay both use it.
+ */
+export const FURNACE_TOLERANCE = 1e-3;
 
 /** One node of a 1D rule: abscissa and weight. */
 export interface Node1D {

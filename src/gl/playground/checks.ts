@@ -21,7 +21,7 @@
  *   where v and l nearly face each other across n (|v + l| = 0.05 on the grid): 2e-6 in v.h,
  *   which Fresnel's slope turns into up to 1.1e-4 of the diffuse weight 1 - F (measured on
  *   SwiftShader with the reference's own lobes). A non-reciprocal BRDF differs by O(1).
- * - FURNACE_TOLERANCE 1e-3 above 1: the albedo rule errs by < 2e-5 (ALBEDO_QUADRATURE_ERROR_BOUND)
+ * - FURNACE_TOLERANCE (check-quadrature.ts) 1e-3 above 1: the albedo rule errs by < 2e-5 (ALBEDO_QUADRATURE_ERROR_BOUND)
  *   and fp32 evaluation by ~1e-6, so 1e-3 is 50x what the measurement itself can err by; a lobe
  *   that breaks energy conservation (a missing 1/pi, a missing denominator) is off by a factor.
  * - NDF_TOLERANCE 1e-3: quadrature < 1e-6 (NDF_QUADRATURE_ERROR_BOUND), fp32 textbook D ~4e-5.
@@ -43,7 +43,7 @@ import {
   termGrid,
   type GridPoint,
 } from './check-inputs';
-import { albedoRule, ndfNormalisationWeights, ndfRule, sinSquared, viewDirection, weakFurnaceRule, weightedSum } from './check-quadrature';
+import { albedoRule, FURNACE_TOLERANCE, ndfNormalisationWeights, ndfRule, sinSquared, viewDirection, weakFurnaceRule, weightedSum } from './check-quadrature';
 import { composeReaderFiles, readerDiagnostics } from './compose';
 import type { BrdfSample, BrdfSampleValue, ProbeEvaluator, TermArgs, TermValues } from './probe';
 import { PlaygroundProbe } from './probe';
@@ -51,7 +51,8 @@ import { PlaygroundProbe } from './probe';
 export const REFERENCE_RELATIVE_TOLERANCE = 1e-3;
 export const REFERENCE_ABSOLUTE_TOLERANCE = 1e-6;
 export const RECIPROCITY_TOLERANCE = 1e-3;
-export const FURNACE_TOLERANCE = 1e-3;
+/** Defined beside the albedo rule's error bound (the energy-gain overlay uses it too). */
+export { FURNACE_TOLERANCE };
 export const NDF_TOLERANCE = 1e-3;
 export const NEGATIVE_TOLERANCE = 1e-6;
 

@@ -13,13 +13,14 @@ import * as THREE from 'three';
 import type { Vec3 } from '../../brdf/index';
 import { drawFullscreen } from '../core/fullscreenPass';
 import { createProgram, programCache } from '../core/programs';
-import { floatTarget } from '../core/targets';
+import { floatDataTexture, floatTarget } from '../core/targets';
 import { toneMappingId, type ToneMapping } from '../core/toneMapping';
 import { defineUniforms, float, int, texture, vec2, vec3 } from '../core/uniforms';
 import { buildShader } from '../core/shaderLoader';
 import { CAMERA_DISTANCE, directionFromAngles, FOV_DEG } from '../material/view';
 import { type MaterialVariant, variantKey } from '../material/variants';
 import { composeReaderFiles } from './compose';
+import { ENERGY_GAIN_LIMIT, ENERGY_TABLE_SIZE, gainsEnergy } from './energy-lookup';
 import { buildSphereShaders } from './program';
 
 export const SPHERE_UNIFORMS = defineUniforms({
@@ -39,6 +40,9 @@ const COMPOSITE_UNIFORMS = defineUniforms({
   uShowDifference: int(),
   uOverlay: int(1),
   uDifferenceScale: float(1),
+  uEnergyTable: texture(),
+  uEnergyReady: int(0),
+  uEnergyLimit: float(ENERGY_GAIN_LIMIT),
 });
 
 /** A value of one of the reader's own uniforms (an annotated slider, colour or toggle). */
@@ -66,6 +70,8 @@ export interface PictureMeasures {
   pixels: number;
   nonFinite: number;
   negative: number;
+  /** Surface pixels whose n.v reflects more than arrives (the energy table's overlay; 0 without a table). */
+  energyGain: number;
   /** Largest summed |yours - reference| over the surface (NaN pixels left out). */
   maxDifference: number;
 }
@@ -119,6 +125,8 @@ export class PlaygroundView {
   private values: PlaygroundValues | null = null;
   private targets: { yours: THREE.WebGLRenderTarget; reference: THREE.WebGLRenderTarget } | null = null;
   private readback: Float32Array = new Float32Array(0);
+  /** The directional albedo over n.v of the reader's current program and sliders (energy-table.ts), or null. */
+  private energy: { table: Float32Array; texture: THREE.DataTexture } | null = null;
   measures: PictureMeasures | null = null;
 
   constructor() {
@@ -131,6 +139,23 @@ export class PlaygroundView {
     if (this.reader && this.reader !== material) this.reader.dispose();
     this.reader = material;
     this.variant = variant;
+  }
+
+  /** The energy-gain overlay's table for the current reader and sliders (null: none yet, nothing marked). */
+  setEnergyTable(table: Float32Array | null): void {
+    this.energy?.texture.dispose();
+    this.energy = null;
+    if (!table) return;
+    const data = new Float32Array(ENERGY_TABLE_SIZE * 4);
+    table.forEach((E, k) => {
+      data[k * 4] = E;
+    });
+    this.energy = { table, texture: floatDataTexture(data, ENERGY_TABLE_SIZE, 1, THREE.RGBAFormat, { name: 'pbr-playground energy table' }) };
+  }
+
+  /** The energy table in use (a copy), or null. */
+  get energyTable(): number[] | null {
+    return this.energy ? Array.from(this.energy.table) : null;
   }
 
   get hasReader(): boolean {
@@ -168,6 +193,8 @@ export class PlaygroundView {
       uShowDifference: v.showDifference ? 1 : 0,
       uOverlay: v.overlay ? 1 : 0,
       uDifferenceScale: v.differenceScale,
+      uEnergyTable: this.energy?.texture ?? null,
+      uEnergyReady: this.energy ? 1 : 0,
     });
     composite.uniformsNeedUpdate = true;
     drawFullscreen(renderer, composite, { target: null });
@@ -181,6 +208,7 @@ export class PlaygroundView {
     this.targets = null;
     this.reader?.dispose();
     this.reader = null;
+    this.setEnergyTable(null);
   }
 
   private renderSphere(renderer: THREE.WebGLRenderer, material: THREE.RawShaderMaterial, target: THREE.WebGLRenderTarget, v: PlaygroundValues): void {
@@ -226,13 +254,13 @@ export class PlaygroundView {
     const reference = this.readback.subarray(n);
     renderer.readRenderTargetPixels(targets.yours, 0, 0, width, height, yours);
     renderer.readRenderTargetPixels(targets.reference, 0, 0, width, height, reference);
-    return measurePixels(yours, reference);
+    return measurePixels(yours, reference, this.energy?.table ?? null);
   }
 }
 
-/** Counts over two RGBA float pictures of the same size (alpha 1 = surface). */
-export function measurePixels(yours: Float32Array, reference: Float32Array): PictureMeasures {
-  const m: PictureMeasures = { pixels: 0, nonFinite: 0, negative: 0, maxDifference: 0 };
+/** Counts over two RGBA float pictures of the same size (alpha 1 + n.v = surface), with the energy table if there is one. */
+export function measurePixels(yours: Float32Array, reference: Float32Array, energy: ArrayLike<number> | null = null): PictureMeasures {
+  const m: PictureMeasures = { pixels: 0, nonFinite: 0, negative: 0, energyGain: 0, maxDifference: 0 };
   for (let i = 0; i < yours.length; i += 4) {
     if (!(yours[i + 3]! > 0.5)) continue;
     m.pixels++;
@@ -244,6 +272,7 @@ export function measurePixels(yours: Float32Array, reference: Float32Array): Pic
       continue;
     }
     if (r < 0 || g < 0 || b < 0) m.negative++;
+    else if (energy && gainsEnergy(energy, yours[i + 3]! - 1)) m.energyGain++;
     const d = Math.abs(r - reference[i]!) + Math.abs(g - reference[i + 1]!) + Math.abs(b - reference[i + 2]!);
     if (d > m.maxDifference) m.maxDifference = d;
   }

@@ -51,6 +51,7 @@ import { RendererHandle } from '../base/renderer';
 import { widgetStyles } from '../base/styles';
 import { CHECK_DEBOUNCE_MS, COMPILE_DEBOUNCE_MS } from './constants';
 import { type EditorProblem, GlslEditor } from './editor';
+import { EnergyTableKeeper } from './energy';
 import { EXERCISE_IDS, type Exercise, exerciseById } from './exercises/index';
 import { forgetText, loadPassed, loadText, savePassed, saveText } from './storage';
 import STYLES from './styles.css?inline';
@@ -101,6 +102,12 @@ export interface PlaygroundReadout {
   replaced: string[];
   /** What the last draw of the reader's sphere measured (null before one). */
   measures: PictureMeasures | null;
+  /**
+   * The energy-gain overlay's table: the directional albedo (largest channel) of the reader's BRDF
+   * at the sliders' material, at n.v = (k / 16)^2 (src/gl/playground/energy-lookup.ts); null
+   * until it is computed for the current text.
+   */
+  energyTable: number[] | null;
   /** Good compiles so far. */
   compiles: number;
   /** Compile runs finished so far, good or not (tests wait on it). */
@@ -137,7 +144,17 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
 
   readonly canvas: HTMLCanvasElement;
   private readonly view = new PlaygroundView();
-  private readonly renderer = new RendererHandle(this, this, { onRelease: () => this.view.dispose() });
+  private readonly energy = new EnergyTableKeeper((table) => {
+    this.view.setEnergyTable(table);
+    this.renderer.invalidate();
+  });
+  private readonly renderer = new RendererHandle(this, this, {
+    onRelease: () => {
+      this.energy.dispose();
+      this.view.dispose();
+    },
+    onRestored: () => this.energy.restart(),
+  });
   private readonly controlsShown = new Map<PlaygroundParamName, Control>();
   private readonly els: Record<
     | 'task'
@@ -172,7 +189,7 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
   private checkSeq = 0;
   private diffShown = false;
   private hintsShown = 0;
-  private state: Omit<PlaygroundReadout, 'measures'> = {
+  private state: Omit<PlaygroundReadout, 'measures' | 'energyTable'> = {
     compiled: false,
     errors: [],
     checks: [],
@@ -231,6 +248,7 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
       errors: this.state.errors.map((e) => ({ ...e })),
       checks: this.state.checks.map((c) => ({ ...c })),
       measures: this.view.measures ? { ...this.view.measures } : null,
+      energyTable: this.view.energyTable,
       timings: { ...this.state.timings },
     };
   }
@@ -389,6 +407,7 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
           return;
         }
         this.view.setReader(material, build.variant);
+        this.energy.setProgram(build.composed.files);
         this.newPicture = true;
         this.renderer.invalidate();
         this.finishCompile(seq, [], warnings, annotations.problems, true, build.composed.replaced);
@@ -650,8 +669,10 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
 
   private applyToView(): void {
     const p: PlaygroundParams = this.store.values;
+    const albedo = hexToLinear(p.albedo);
+    this.energy.setMaterial({ albedo, metallic: p.metallic, roughness: p.roughness });
     this.view.setValues({
-      albedo: hexToLinear(p.albedo),
+      albedo,
       metallic: p.metallic,
       roughness: p.roughness,
       lightAzimuth: p.lightAzimuth,
@@ -676,7 +697,11 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
   private afterDraw(): void {
     const m = this.view.measures;
     if (!m) return;
-    const bad = [m.nonFinite ? `${m.nonFinite} pixels NaN or infinite` : '', m.negative ? `${m.negative} pixels negative` : ''].filter(Boolean);
+    const bad = [
+      m.nonFinite ? `${m.nonFinite} pixels NaN or infinite` : '',
+      m.negative ? `${m.negative} pixels negative` : '',
+      m.energyGain ? `${m.energyGain} pixels that reflect more light than arrives` : '',
+    ].filter(Boolean);
     this.els.status.textContent = `${bad.length ? `Your sphere has ${bad.join(' and ')}. ` : ''}Largest difference from the reference: ${m.maxDifference.toPrecision(3)}.`;
     if (this.store.values.compare !== 'difference') return;
     const scale = DIFFERENCE_SCALES.find((s) => s >= m.maxDifference) ?? DIFFERENCE_SCALES[DIFFERENCE_SCALES.length - 1]!;

@@ -28,7 +28,8 @@ export const PLAYGROUND_TEMPLATE = `
         <span class="scale-text"></span>
       </div>
       <p class="legend">Marked on yours: <span class="swatch nonfinite" aria-hidden="true"></span> NaN or infinite,
-        <span class="swatch negative" aria-hidden="true"></span> negative.</p>
+        <span class="swatch negative" aria-hidden="true"></span> negative,
+        <span class="swatch energy" aria-hidden="true"></span> reflects more than arrives (white furnace at the pixel's n·v).</p>
       <p class="caption" hidden></p>
       <p class="status" aria-live="polite"></p>
     </div>
