@@ -44,6 +44,7 @@ import {
   type GridPoint,
 } from './check-inputs';
 import { albedoRule, FURNACE_TOLERANCE, ndfNormalisationWeights, ndfRule, sinSquared, viewDirection, weakFurnaceRule, weightedSum } from './check-quadrature';
+import { brdfSweepPlot, termSweepPlot } from './check-sweep';
 import { composeReaderFiles, readerDiagnostics } from './compose';
 import type { BrdfSample, BrdfSampleValue, ProbeEvaluator, TermArgs, TermValues } from './probe';
 import { PlaygroundProbe } from './probe';
@@ -107,14 +108,22 @@ export interface CheckWhere {
   lobe?: Lobe;
 }
 
-/** A curve behind a check (furnace albedo over n.v, the NDF's integral over roughness), for a plot. */
+/**
+ * A curve behind a check, for a plot: furnace albedo over n.v or the NDF's integral over
+ * roughness against a limit, or (a failed reference check) the reader's value against the
+ * reference's along one argument (./check-sweep.ts).
+ */
 export interface CheckPlot {
   xLabel: string;
   yLabel: string;
   x: number[];
   y: number[];
   /** the value the curve must stay at or below (furnace) or equal (normalisation) */
-  limit: number;
+  limit?: number;
+  /** the reference's values at the same x */
+  reference?: number[];
+  /** x of the check's worst input */
+  markX?: number;
 }
 
 export interface CheckResult {
@@ -631,10 +640,17 @@ function referencePoints(inputs: ReferenceInputs): { points: { point: GridPoint;
 }
 
 async function checkReference(evaluator: ProbeEvaluator, target: CheckTarget, inputs: ReferenceInputs, explain?: string): Promise<CheckResult> {
-  let worst: { ratio: number; where: CheckWhere; value: number; reference: number; label: string } = { ratio: 0, where: {}, value: 0, reference: 0, label: '' };
-  const note = (value: number, reference: number, where: CheckWhere, label: string) => {
+  type Input = { sample: BrdfSample; NdotV: number } | { args: TermArgs };
+  let worst: { ratio: number; where: CheckWhere; value: number; reference: number; label: string; input?: Input } = {
+    ratio: 0,
+    where: {},
+    value: 0,
+    reference: 0,
+    label: '',
+  };
+  const note = (value: number, reference: number, where: CheckWhere, label: string, input: Input) => {
     const ratio = referenceErrorRatio(value, reference);
-    if (!(ratio <= worst.ratio)) worst = { ratio, where, value, reference, label };
+    if (!(ratio <= worst.ratio)) worst = { ratio, where, value, reference, label, input };
   };
   if (target === 'brdf') {
     const { points, samples } = referencePoints(inputs);
@@ -643,12 +659,12 @@ async function checkReference(evaluator: ProbeEvaluator, target: CheckTarget, in
       const mine = brdfChannels(values[k]!);
       const ref = brdfChannels(referenceBrdf(p.sample));
       mine.forEach((c, i) => {
-        note(c.value, ref[i]!.value, { ...pointWhere(p.point), metallic: p.sample.material.metallic }, c.label);
+        note(c.value, ref[i]!.value, { ...pointWhere(p.point), metallic: p.sample.material.metallic }, c.label, { sample: p.sample, NdotV: p.point.NdotV });
       });
     });
   } else {
     const grid = await evaluateTermGrid(evaluator);
-    for (const g of grid) note(g.value[target], referenceTerms(g.args)[target], termWhere(target, g.args, g.point.roughness), target);
+    for (const g of grid) note(g.value[target], referenceTerms(g.args)[target], termWhere(target, g.args, g.point.roughness), target, { args: g.args });
   }
   const what = TERM_LABEL[target];
   const name = explain ? `Matches the reference (${inputs.replace('-', ' ')})` : `Matches the reference ${what}`;
@@ -669,7 +685,19 @@ async function checkReference(evaluator: ProbeEvaluator, target: CheckTarget, in
     tolerance: REFERENCE_RELATIVE_TOLERANCE,
     message: `${explain ? `${explain} ` : ''}Your ${what}${target === 'brdf' ? ` (${worst.label})` : ''} differs from the reference at ${describePoint(worst.where)}: ${how}.`,
     where: worst.where,
+    ...(worst.input ? { plot: await referencePlot(evaluator, target, worst.input, worst.label) } : {}),
   };
+}
+
+/** The failed comparison as a curve through its worst input (check-sweep.ts). */
+function referencePlot(
+  evaluator: ProbeEvaluator,
+  target: CheckTarget,
+  input: { sample: BrdfSample; NdotV: number } | { args: TermArgs },
+  label: string,
+): Promise<CheckPlot> {
+  if ('sample' in input) return brdfSweepPlot(evaluator, input.sample, input.NdotV, label);
+  return termSweepPlot(evaluator, target as TermName, (input as { args: TermArgs }).args, TERM_LABEL[target]);
 }
 
 // ---------------------------------------------------------------------------------------------
