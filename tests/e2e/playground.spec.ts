@@ -55,6 +55,8 @@ test.describe('<pbr-playground>', () => {
     await page.reload();
     const first = await firstCompile(page);
     expect(first.compiled, JSON.stringify(first.errors)).toBe(true);
+    // The editor is loaded on demand (the playground is in view, so at once): the tests below use it.
+    await expect(page.locator('#pg').locator('.cm-content')).toBeVisible();
     await waitIdle(page);
   });
 
@@ -375,6 +377,14 @@ test('the playground page: every exercise listed, the exercise graded, passing r
   expect(starter.compiled).toBe(true);
   expect(starter.passed).toBe(false);
   expect(starter.checks.some((c) => !c.passed)).toBe(true);
+  // Each failed check shows where: the starter's F_Schlick differs from the reference, so its check plots
+  // yours against the reference over v.h (a curve per side, a ring at the worst input), and says so in words.
+  const failedFigure = page.locator(sel).locator('.check-list li.fail .check-figure').first();
+  await expect(failedFigure).toBeVisible();
+  await expect(failedFigure.locator('path.yours')).toHaveCount(1);
+  await expect(failedFigure.locator('path.reference')).toHaveCount(1);
+  await expect(failedFigure.locator('circle.worst')).toHaveCount(1);
+  await expect(failedFigure.locator('figcaption')).toContainText('against the reference');
   expect(await seriousAxeViolations(page)).toEqual([]);
   // The exercise's own solution passes every check, and the pass is remembered after a reload.
   const solution = await page.evaluate(async () => {
@@ -383,6 +393,8 @@ test('the playground page: every exercise listed, the exercise graded, passing r
   });
   await page.evaluate(([s, t]) => ((document.querySelector(s!) as unknown as { source: string }).source = t!), [sel, solution]);
   await page.waitForFunction((s) => (document.querySelector(s) as unknown as { readout: PlaygroundReadout }).readout.passed, sel, { timeout: 120_000 });
+  // Nothing fails, so nothing is plotted.
+  await expect(page.locator(sel).locator('.check-figure')).toHaveCount(0);
   await page.reload();
   await expect(page.locator(sel).locator('.passed')).toBeVisible();
 });

@@ -50,8 +50,9 @@ import { defineWidget, PbrElement } from '../base/element';
 import { RendererHandle } from '../base/renderer';
 import { widgetStyles } from '../base/styles';
 import { CHECK_DEBOUNCE_MS, COMPILE_DEBOUNCE_MS } from './constants';
-import { type EditorProblem, GlslEditor } from './editor';
+import type { EditorProblem, GlslEditor } from './editor';
 import { EnergyTableKeeper } from './energy';
+import { LazyEditor } from './lazy-editor';
 import { EXERCISE_IDS, type Exercise, exerciseById } from './exercises/index';
 import { forgetText, loadPassed, loadText, savePassed, saveText } from './storage';
 import STYLES from './styles.css?inline';
@@ -178,7 +179,7 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
     | 'rightLabel',
     HTMLElement
   >;
-  private editor: GlslEditor | null = null;
+  private editor: LazyEditor | null = null;
   private exercise: Exercise | null = null;
   private startText = '';
   private scope = '';
@@ -262,7 +263,7 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
     this.editor?.setText(String(text));
   }
 
-  /** The editor's CodeMirror view (for tests and for pages that add extensions). */
+  /** The editor's CodeMirror view (for tests and for pages that add extensions); null until the editor has loaded (near the viewport). */
   get editorView(): GlslEditor['view'] | null {
     return this.editor?.view ?? null;
   }
@@ -310,14 +311,17 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
   private startEditor(): void {
     this.loadExercise(this.getAttribute('exercise'), false);
     const stored = loadText(this.scope);
-    this.editor = new GlslEditor({
-      parent: this.els.editorHost,
-      root: this.root,
-      text: this.linkedSource ?? stored ?? this.startText,
-      label: this.exercise ? `GLSL editor: ${this.exercise.title}` : 'GLSL editor',
-      describedBy: 'editor-help',
-      onChange: (text) => this.textChanged(text),
-    });
+    this.editor = new LazyEditor(
+      {
+        parent: this.els.editorHost,
+        root: this.root,
+        text: this.linkedSource ?? stored ?? this.startText,
+        label: this.exercise ? `GLSL editor: ${this.exercise.title}` : 'GLSL editor',
+        describedBy: 'editor-help',
+        onChange: (text) => this.textChanged(text),
+      },
+      this,
+    );
     void this.compileNow();
   }
 
@@ -487,6 +491,10 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
   }
 
   private goTo(line: number, column: number): void {
+    void this.editor?.load().then(() => this.goToLoaded(line, column));
+  }
+
+  private goToLoaded(line: number, column: number): void {
     const view = this.editor?.view;
     if (!view) return;
     const l = view.state.doc.line(Math.min(Math.max(1, line), view.state.doc.lines));
@@ -526,6 +534,8 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
         },
       ];
     }
+    // A failed check shows where it fails: its curve, plotted (loaded only when one is needed).
+    const plots = results.some((r) => !r.passed && r.plot) ? await import('./check-plot') : null;
     if (seq !== this.checkSeq || exercise !== this.exercise) return;
     const passed = results.length > 0 && results.every((r) => r.passed);
     this.state = {
@@ -541,12 +551,12 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
       passed,
     };
     if (passed) savePassed(this.scope);
-    this.renderChecks(results, passed);
+    this.renderChecks(results, passed, plots?.checkPlotFigure);
     this.els.compileStatus.textContent = passed ? 'Compiled; every check passes.' : 'Compiled; some checks fail (see Checks).';
     this.dispatchEvent(new CustomEvent<PlaygroundReadout>('pbr-checks', { bubbles: true, composed: true, detail: this.readout }));
   }
 
-  private renderChecks(results: readonly CheckResult[], passed: boolean): void {
+  private renderChecks(results: readonly CheckResult[], passed: boolean, figure?: (plot: NonNullable<CheckResult['plot']>) => HTMLElement): void {
     this.els.passed.hidden = !(passed || loadPassed(this.scope));
     this.els.checkList.replaceChildren(
       ...results.map((r) => {
@@ -556,6 +566,7 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
         mark.className = 'mark';
         mark.textContent = r.passed ? 'Passed' : 'Failed';
         li.append(mark, ` ${r.name}: ${r.message}`);
+        if (!r.passed && r.plot && figure) li.append(figure(r.plot));
         return li;
       }),
     );
