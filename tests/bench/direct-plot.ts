@@ -2,7 +2,8 @@
  * The run-time-against-error plot of the direct-lighting benchmark as a standalone SVG string
  * (tests/bench/results/direct.svg): one panel per light count, frame time as a ratio to the
  * default variant across, RMSE (log) up, one point per variant and per peer, the Pareto front
- * drawn as a staircase and its points labelled. Pure: no DOM.
+ * drawn as a staircase; its points and the peers are numbered, with a key under the panel
+ * (48 long names do not fit beside their points). Pure: no DOM.
  */
 import { scaleLinear, scaleLog } from 'd3-scale';
 import { paretoFront } from './direct-metrics';
@@ -26,7 +27,9 @@ const MARGIN = { top: 34, right: 16, bottom: 44, left: 64 };
 const OURS = '#1f5fbf';
 const PEER = '#c2571a';
 const FRONT = '#1d1f23';
+const KEY_LINE = 13;
 
+const toFrontPoint = (p: PlotPoint) => ({ time: p.ratio, error: p.rmse });
 const escapeXml = (s: string) => s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
 const num = (x: number) => Number(x.toFixed(1));
 
@@ -60,7 +63,7 @@ function panelSvg(panel: PlotPanel, offsetX: number): string {
   }
   out.push(`<text x="${innerW / 2}" y="${innerH + 34}" text-anchor="middle">frame time / default variant's</text>`);
   out.push(`<text transform="translate(-50,${innerH / 2}) rotate(-90)" text-anchor="middle">RMSE of radiance (W m⁻² sr⁻¹)</text>`);
-  const front = paretoFront(panel.points.map((p) => ({ time: p.ratio, error: p.rmse })));
+  const front = paretoFront(panel.points.map(toFrontPoint));
   // The staircase: from each front point across to the next one's time, then down to its error.
   const stairs = front.map((i, k) => {
     const p = panel.points[i]!;
@@ -69,6 +72,9 @@ function panelSvg(panel: PlotPanel, offsetX: number): string {
     return `L${px},${num(y(panel.points[front[k - 1]!]!.rmse))}L${px},${num(y(p.rmse))}`;
   });
   out.push(`<path d="${stairs.join('')}" fill="none" stroke="${FRONT}" stroke-dasharray="4 3"/>`);
+  const numbered = panel.points.map((p, i) => ({ p, i })).filter(({ p, i }) => p.peer || front.includes(i));
+  numbered.sort((a, b) => a.p.ratio - b.p.ratio);
+  const numberOf = new Map(numbered.map(({ i }, k) => [i, k + 1]));
   panel.points.forEach((p, i) => {
     const [cx, cy] = [num(x(p.ratio)), num(y(p.rmse))];
     const color = p.peer ? PEER : OURS;
@@ -79,7 +85,12 @@ function panelSvg(panel: PlotPanel, offsetX: number): string {
         ? `<rect x="${cx - 4}" y="${cy - 4}" width="8" height="8" fill="${color}">${title}</rect>`
         : `<circle cx="${cx}" cy="${cy}" r="${onFront ? 4 : 3}" fill="${onFront ? color : 'none'}" stroke="${color}">${title}</circle>`,
     );
-    if (onFront || p.peer) out.push(`<text x="${cx + 6}" y="${cy - 5}" font-size="10" fill="${color}">${escapeXml(p.label)}</text>`);
+    const n = numberOf.get(i);
+    if (n !== undefined) out.push(`<text x="${cx + 5}" y="${cy - 5}" font-size="10" font-weight="600" fill="${color}">${n}</text>`);
+  });
+  numbered.forEach(({ p }, k) => {
+    const text = `${k + 1}  ${p.label}: ${p.ratio.toFixed(2)}x, RMSE ${p.rmse.toExponential(2)}`;
+    out.push(`<text x="-40" y="${innerH + 56 + k * KEY_LINE}" font-size="10" fill="${p.peer ? PEER : OURS}">${escapeXml(text)}</text>`);
   });
   out.push('</g>');
   return out.join('\n');
@@ -88,15 +99,16 @@ function panelSvg(panel: PlotPanel, offsetX: number): string {
 /** The whole figure: panels side by side, a legend under them. */
 export function timeErrorSvg(panels: readonly PlotPanel[], caption: string): string {
   const width = PANEL_WIDTH * panels.length;
-  const height = PANEL_HEIGHT + 40;
-  const legendY = PANEL_HEIGHT + 18;
+  const keyLines = Math.max(...panels.map((p) => p.points.filter((q, i) => q.peer || paretoFront(p.points.map(toFrontPoint)).includes(i)).length));
+  const legendY = PANEL_HEIGHT + 18 + keyLines * KEY_LINE;
+  const height = legendY + 22;
   return [
     `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 ${width} ${height}" width="${width}" height="${height}" font-family="system-ui, sans-serif" font-size="11" role="img" aria-labelledby="direct-plot-title">`,
     `<title id="direct-plot-title">${escapeXml(caption)}</title>`,
     `<rect width="${width}" height="${height}" fill="#fbfaf7"/>`,
     ...panels.map((p, k) => panelSvg(p, k * PANEL_WIDTH)),
     `<g transform="translate(${MARGIN.left},${legendY})">`,
-    `<circle cx="0" cy="0" r="4" fill="${OURS}"/><text x="8" y="4">our variant on the Pareto front (labelled)</text>`,
+    `<circle cx="0" cy="0" r="4" fill="${OURS}"/><text x="8" y="4">our variant on the Pareto front (numbered)</text>`,
     `<circle cx="260" cy="0" r="3" fill="none" stroke="${OURS}"/><text x="268" y="4">other variant</text>`,
     `<rect x="366" y="-4" width="8" height="8" fill="${PEER}"/><text x="380" y="4">three.js</text>`,
     `<line x1="450" x2="480" y1="0" y2="0" stroke="${FRONT}" stroke-dasharray="4 3"/><text x="486" y="4">Pareto front (faster and more accurate are down and left)</text>`,

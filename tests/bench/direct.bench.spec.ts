@@ -22,9 +22,10 @@ const here = dirname(fileURLToPath(import.meta.url));
 const LIGHT_COUNTS = [1, 3];
 /**
  * Per configuration: one untimed draw of it and of the default variant (the compile), then 3 runs
- * of 2 draws of each, alternated; medians (about 5 minutes in all on 2 busy SwiftShader cores).
+ * of one draw of each, alternated; medians. Cut to this so the 100 configurations stay near 5
+ * minutes on 2 shared SwiftShader cores (each new variant's first draw is also its compile).
  */
-const TIMING: Timing = { warmup: 1, frames: 2, repeats: 3 };
+const TIMING: Timing = { warmup: 1, frames: 1, repeats: 3 };
 const PEERS: { kind: PeerKind; name: string }[] = [
   { kind: 'standard', name: 'three.js MeshStandardMaterial' },
   { kind: 'physical', name: 'three.js MeshPhysicalMaterial' },

@@ -10,6 +10,7 @@ import { DEFAULT_VARIANT, rowValues, variantKey } from '../../../src/gl/material
 import { CAMERA_DISTANCE, FOV_DEG, MaterialView } from '../../../src/gl/material/view';
 import { VARIANT_TABLE } from '../../../src/state/material';
 import { BENCH_ROWS, benchVariants, errorStats, lambertBrdf, median, paretoFront, radiance, SILHOUETTE_MARGIN } from '../../../tests/bench/direct-metrics';
+import { timeErrorSvg } from '../../../tests/bench/direct-plot';
 import { cameraRay, type LookAtCamera, pixelFullyInside, pixelHit, spherePixels } from '../../../tests/bench/direct-pixels';
 
 const SIZE = 64;
@@ -127,5 +128,24 @@ describe('paretoFront', () => {
       { time: 4, error: 1 }, // dominated by (3, 1): slower, no better
     ];
     expect(paretoFront(points)).toEqual([5, 0, 1, 3, 4]);
+  });
+});
+
+describe('timeErrorSvg', () => {
+  it('draws one mark per point, numbers the front and the peers by time with a key, and escapes labels', () => {
+    const points = [
+      { label: 'a & b', ratio: 1, rmse: 1e-3, peer: false },
+      { label: 'slow, worse', ratio: 2, rmse: 2e-3, peer: false },
+      { label: 'slow, better', ratio: 1.5, rmse: 1e-4, peer: false },
+      { label: 'three.js', ratio: 0.8, rmse: 5e-3, peer: true },
+    ];
+    const svg = timeErrorSvg([{ title: '1 light', points }], 'caption');
+    expect(svg.startsWith('<svg')).toBe(true);
+    expect(svg.match(/<circle /g)?.length).toBe(3 + 2); // three variants, two legend marks
+    expect(svg.match(/<rect x=/g)?.length).toBe(1 + 1); // one peer, one legend mark
+    expect(svg).toContain('>1  three.js: 0.80x, RMSE 5.00e-3</text>');
+    expect(svg).toContain('>2  a &amp; b: 1.00x, RMSE 1.00e-3</text>');
+    expect(svg).toContain('>3  slow, better: 1.50x, RMSE 1.00e-4</text>');
+    expect(svg).not.toMatch(/>\d+ {2}slow, worse/); // in a tooltip only
   });
 });
