@@ -138,9 +138,14 @@ test('direct-lighting benchmark: every variant and three.js, time against error'
   writeFileSync(join(resultsDir, 'direct.json'), json);
   writeFileSync(join(resultsDir, 'direct.md'), markdown(results));
   writeFileSync(join(resultsDir, 'direct.svg'), svg);
-  writeFileSync(join(publicDir, 'direct.json'), json);
+  writeFileSync(join(publicDir, 'direct.json'), `${JSON.stringify(withoutSamples(results))}\n`);
   writeFileSync(join(publicDir, 'direct.svg'), svg);
 });
+
+/** The page's copy (precached by the service worker): no per-run samples, which it does not show. */
+function withoutSamples(r: DirectResults): DirectResults {
+  return { ...r, scenes: r.scenes.map((s) => ({ ...s, rows: s.rows.map((row) => ({ ...row, samples: [], baselineSamples: [] })) })) };
+}
 
 function pick(r: Omit<Row, 'name' | 'peer' | 'variant' | 'pareto'>) {
   return {
