@@ -275,3 +275,62 @@ test('screenshot golden', async ({ page }) => {
   // Chromium update, while one curve or the lost-energy label covers more than that.
   await expect(page.locator('#energy')).toHaveScreenshot('energy-default.png', { maxDiffPixelRatio: 0.001 });
 });
+
+/** Page coordinates of n·v = `nv` on the albedo plot's cursor target, half-way up. */
+async function albedoPoint(page: Page, nv: number): Promise<{ x: number; y: number }> {
+  const box = (await page.locator('#energy figure.albedo svg.overlay').boundingBox())!;
+  const frac = await page.evaluate((v) => {
+    const svg = document.querySelector('#energy')!.shadowRoot!.querySelector<SVGSVGElement>('figure.albedo svg.overlay')!;
+    const rect = svg.querySelector('rect')!;
+    return (Number(rect.getAttribute('x')) + v * Number(rect.getAttribute('width'))) / svg.viewBox.baseVal.width;
+  }, nv);
+  return { x: box.x + frac * box.width, y: box.y + box.height / 2 };
+}
+
+test.describe('the read-out without a mouse', () => {
+  test.use({ hasTouch: true });
+
+  test('a tap pins the read-out, a second tap moves it, a tap outside clears it', async ({ page }) => {
+    await page.goto(PAGE);
+    await ready(page);
+    const figure = page.locator('#energy figure.albedo');
+    const cursorX = async () => (await readout(page)).cursor.albedo.x as number;
+    // At rest the cursor is at n·v = 1 (facing the viewer).
+    expect(await cursorX()).toBe(1);
+    let p = await albedoPoint(page, 0.5);
+    await page.touchscreen.tap(p.x, p.y);
+    expect(await cursorX()).toBe(0.5);
+    await expect(figure).toHaveClass(/\bpinned\b/);
+    await expect(figure.locator('table.values .cursor-x')).toHaveText('0.500');
+    // A pinned read-out stays where it was tapped while a mouse passes over the plot.
+    const q = await albedoPoint(page, 0.75);
+    await page.mouse.move(q.x, q.y);
+    expect(await cursorX()).toBe(0.5);
+    p = await albedoPoint(page, 0.25);
+    await page.touchscreen.tap(p.x, p.y);
+    expect(await cursorX()).toBe(0.25);
+    const heading = (await page.locator('h1').boundingBox())!;
+    await page.touchscreen.tap(heading.x + 5, heading.y + heading.height / 2);
+    expect(await cursorX()).toBe(1);
+    await expect(figure).not.toHaveClass(/\bpinned\b/);
+  });
+
+  test('keys move the read-out, with a focus ring and a live read-out; Escape clears it', async ({ page }) => {
+    await page.goto(PAGE);
+    await ready(page);
+    const cursor = page.locator('#energy figure.albedo').getByRole('slider', { name: 'Read-out position n·v' });
+    await cursor.focus();
+    await page.keyboard.press('ArrowLeft');
+    const r = await readout(page);
+    expect(r.cursor.albedo.x).toBe(63 / 64);
+    const live = page.locator('#energy figure.albedo [aria-live="polite"]');
+    await expect(live).toHaveText(new RegExp(`^n·v 0\\.984: Schlick-GGX ${directionalAlbedo(63 / 64, 1, { geometry: 'schlick-ggx' }).toFixed(3)}`));
+    // The focus ring: the focused plot's outline is drawn (no stroke when it is not focused).
+    const stroke = () => cursor.evaluate((el) => `${getComputedStyle(el).strokeWidth} ${getComputedStyle(el).stroke}`);
+    expect(await stroke()).not.toMatch(/none/);
+    await page.keyboard.press('Escape');
+    expect((await readout(page)).cursor.albedo.x).toBe(1);
+    await cursor.blur();
+    expect(await stroke()).toMatch(/none/);
+  });
+});

@@ -20,6 +20,8 @@ import type { ParamChange } from '../../state/schema';
 import { PbrElement, defineWidget } from '../base/element';
 import { buildPanelWithMore, selectControls, type Control } from '../base/controls';
 import { PLOT_STYLES, WIDGET_STYLES } from '../base/styles';
+import { unsafeCSS } from '@lit/reactive-element';
+import STYLES from './styles.css?inline';
 import { ALBEDO_VIEW } from './albedo-view';
 import { AVERAGE_VIEW } from './average-view';
 import { EnergyCurves } from './curves';
@@ -48,8 +50,8 @@ export class PbrEnergy extends PbrElement<EnergySchema> {
   /** `compact`: the plots alone, no panel (plots.css hides it). */
   static override commonAttributes = ['compact', 'controls'] as const;
   static override template = ENERGY_TEMPLATE;
-  /** The shared rules, then the plot widgets' plots.css (the order the pixels were made with). */
-  static override styles = [WIDGET_STYLES, PLOT_STYLES];
+  /** The shared rules, then the plot widgets' plots.css (the order the pixels were made with), then its own. */
+  static override styles = [WIDGET_STYLES, PLOT_STYLES, unsafeCSS(STYLES)];
 
   private readonly els: { headline: HTMLElement; busy: HTMLElement };
   private readonly panels: Record<PanelId, EnergyPanel>;
@@ -178,7 +180,7 @@ export class PbrEnergy extends PbrElement<EnergySchema> {
     this.panels.albedo.render(this.curves.albedoDrawn(), highlight, p.roughness);
     this.panels.average.render(this.curves.averageCurves(), highlight, p.roughness);
     const { single, compensated } = this.curves.headline(p.roughness, p.geometry);
-    setHtml(this.els.headline, headlineHtml(single, compensated));
+    setHtml(this.els.headline, headlineHtml(single, compensated, p.view));
   }
 }
 

@@ -10,6 +10,21 @@ import { installCursor, type CursorMove } from './interaction';
 import { curveClass } from './legend';
 import { coincidentNote, cursorDescription, cursorValuesText, curveName, keyId, valueTableHtml, type CursorReadout, type PanelId } from './readout';
 import { setHtml } from '../base/html';
+import { placeLostLabel, type Polyline } from './lost-label';
+
+/** Width of a glyph of the label as a fraction of its font size, where it cannot be measured. */
+const GLYPH_WIDTH_EM = 0.62;
+
+/**
+ * The label's box in viewBox units: measured when the plot is laid out, else estimated from its
+ * font size (a hidden panel measures 0; it is drawn again when shown).
+ */
+function labelSize(label: SVGTextElement): { width: number; height: number } {
+  const box = label.getBBox?.();
+  if (box && box.width > 0) return { width: box.width, height: box.height };
+  const em = Number.parseFloat(getComputedStyle(label).fontSize) || 12;
+  return { width: GLYPH_WIDTH_EM * em * (label.textContent ?? '').length, height: 1.2 * em };
+}
 
 /** What differs between the two plots. */
 export interface PanelView {
@@ -32,9 +47,8 @@ export interface PanelView {
   marker(roughness: number): number | null;
 }
 
-/** The shaded band is labelled where it is widest inside this x range, if it is this wide. */
-const LOST_LABEL_RANGE = [0.25, 0.75] as const;
-const LOST_LABEL_MIN_WIDTH = 0.12;
+/** The shaded band's label. */
+const LOST_LABEL = 'lost: 1 − E';
 /** Top of the y axis (a little above E = 1, so the full line shows). */
 const Y_MAX = 1.05;
 
@@ -55,6 +69,8 @@ export class EnergyPanel {
   private readonly target: SVGRectElement;
   private readonly table: HTMLTableElement;
   private readonly note: HTMLElement;
+  /** what the cursor reads, said by a screen reader when a person moves it (not while curves compute) */
+  private readonly live: HTMLElement;
   private readonly scales: XYScales = xyScales(ENERGY_FRAME, [0, 1], [0, Y_MAX]);
   private curves: ReadonlyMap<string, EnergyPoint[]> = new Map();
   private cursorIndex: number | null = null;
@@ -92,7 +108,10 @@ export class EnergyPanel {
     const caption = document.createElement('figcaption');
     this.note = document.createElement('p');
     this.note.className = 'note';
-    caption.append(this.note, this.table);
+    this.live = document.createElement('p');
+    this.live.className = 'sr-only cursor-live';
+    this.live.setAttribute('aria-live', 'polite');
+    caption.append(this.note, this.table, this.live);
     this.figure.append(caption);
     installCursor(this.target, this.overlay, this);
   }
@@ -108,18 +127,23 @@ export class EnergyPanel {
     this.layers.curves.replaceChildren();
     this.layers.lost.replaceChildren();
     this.layers.marks.replaceChildren();
+    let lost: EnergyPoint[] | null = null;
     for (const k of energyKeys()) {
       const pts = curves.get(keyId(k));
       if (!pts) continue;
       const isHl = k.geometry === highlight.geometry && k.multiScatter === highlight.multiScatter;
       svgEl('path', { d: linePath(pts, this.scales), class: curveClass(k, isHl), 'data-curve': keyId(k) }, this.layers.curves);
-      if (isHl) this.drawLost(k, pts);
+      if (isHl) {
+        svgEl('path', { d: bandPath(pts, 1, this.scales), class: 'lost', 'data-curve': keyId(k) }, this.layers.lost);
+        lost = pts;
+      }
     }
     const marker = this.view.marker(roughness);
     if (marker !== null) {
       const x = this.scales.x(marker);
       svgEl('line', { class: 'current-line', x1: x, x2: x, y1: this.scales.y(Y_MAX), y2: this.scales.y(0) }, this.layers.marks);
     }
+    if (lost) this.labelLost(lost, marker);
     this.note.textContent = coincidentNote(curves);
     this.title.textContent = this.view.title(roughness);
     this.renderCursor();
@@ -151,6 +175,22 @@ export class EnergyPanel {
     const i = this.cursorIndex ?? this.view.restingNode(curve, this.roughness);
     this.cursorIndex = Math.min(curve.length - 1, Math.max(0, to(i, curve.length)));
     this.renderCursor();
+    this.announce();
+  }
+
+  /** CursorTarget: pin the cursor where it is (drawn heavier), or send it back to its resting node. */
+  setPinned(pinned: boolean): void {
+    this.figure.classList.toggle('pinned', pinned);
+    if (pinned) return;
+    const moved = this.cursorIndex !== null;
+    this.cursorIndex = null;
+    this.renderCursor();
+    if (moved) this.announce();
+  }
+
+  private announce(): void {
+    const r = this.cursorReadout();
+    if (r) this.live.textContent = `${this.view.xName} ${r.x.toFixed(3)}: ${cursorValuesText(r)}`;
   }
 
   private anyCurve(): EnergyPoint[] | null {
@@ -208,20 +248,37 @@ export class EnergyPanel {
     svgText(this.view.yTitle, { x: 12, y: midY, 'text-anchor': 'middle', class: 'axis-title', transform: `rotate(-90 12 ${midY})` }, g);
   }
 
-  /** The band between the highlighted curve and E = 1, labelled where it is widest. */
-  private drawLost(k: EnergyCurveKey, pts: EnergyPoint[]): void {
+  /**
+   * Label the shaded band where the label touches no drawn line (./lost-label.ts); no label
+   * where the band is too narrow for it (the legend names the shading all the same).
+   */
+  private labelLost(band: EnergyPoint[], marker: number | null): void {
     const s = this.scales;
-    svgEl('path', { d: bandPath(pts, 1, s), class: 'lost', 'data-curve': keyId(k) }, this.layers.lost);
-    // Label the band where it is widest, away from the plot's left and right edges.
-    const inner = pts.filter((q) => q.x >= LOST_LABEL_RANGE[0] && q.x <= LOST_LABEL_RANGE[1]);
-    const widest = inner.reduce((a, b) => (1 - b.y > 1 - a.y ? b : a), inner[0] ?? pts[0]!);
-    if (1 - widest.y > LOST_LABEL_MIN_WIDTH) {
-      svgText(
-        'lost: 1 − E',
-        { x: s.x(widest.x), y: s.y((1 + widest.y) / 2), 'text-anchor': 'middle', 'dominant-baseline': 'middle', class: 'lost-label' },
-        this.layers.marks,
-      );
+    const F = ENERGY_FRAME;
+    const label = svgText(LOST_LABEL, { 'text-anchor': 'middle', 'dominant-baseline': 'middle', class: 'lost-label' }, this.layers.marks);
+    const toView = (pts: readonly EnergyPoint[]): Polyline => pts.map((p) => [s.x(p.x), s.y(p.y)] as const);
+    const left = F.margin.left;
+    const right = F.width - F.margin.right;
+    const obstacles: Polyline[] = [...this.curves.values()].map(toView);
+    obstacles.push([
+      [left, s.y(1)],
+      [right, s.y(1)],
+    ]);
+    if (marker !== null) {
+      obstacles.push([
+        [s.x(marker), s.y(Y_MAX)],
+        [s.x(marker), s.y(0)],
+      ]);
     }
+    const at = placeLostLabel({
+      size: labelSize(label),
+      band: toView(band),
+      top: s.y(1),
+      obstacles,
+      plot: { left, right, top: F.margin.top, bottom: F.height - F.margin.bottom },
+    });
+    if (at) setAttrs(label, { x: at[0], y: at[1] });
+    else label.remove();
   }
 
   private renderCursor(): void {

@@ -53,17 +53,36 @@ export function curveName(key: EnergyCurveKey): string {
 /** A curve's key in the curve maps and its `data-curve` attribute: `geometry/ss` or `geometry/ms`. */
 export const keyId = (k: EnergyCurveKey): string => `${k.geometry}/${k.multiScatter ? 'ms' : 'ss'}`;
 
-/** The headline sentence (markup): the highlighted model's energy, single and compensated. */
-export function headlineHtml(single: EnergyHeadline, compensated: EnergyHeadline): string {
+/**
+ * The headline sentence (markup): the highlighted model's energy, single and compensated, for
+ * what `view` shows: facing the viewer, E(n·v = 1), on the albedo plot; the cosine-weighted
+ * average E_avg on the average plot; both when both plots are shown.
+ */
+export function headlineHtml(single: EnergyHeadline, compensated: EnergyHeadline, view: EnergyValues['view']): string {
   const r = single.roughness;
   const exact = r === 1 ? ` (at roughness 1 the exact value is 1 − ln 2 = ${percent(1 - Math.LN2, 2)})` : '';
+  const subject = `A white metal (F = 1) at roughness <strong>${r.toFixed(2)}</strong>, ${escapeHtml(GEOMETRY_NAMES[single.geometry])}, single scattering`;
+  const kulla = 'With multiple-scattering compensation (Kulla and Conty 2017)';
+  const facing = `<strong class="facing">${percent(single.facing)}</strong>`;
+  const average = `<strong class="average">${percent(single.average)}</strong>`;
+  const msFacing = `<strong class="ms-facing">${percent(compensated.facing)}</strong>`;
+  const msAverage = `<strong class="ms-average">${percent(compensated.average)}</strong>`;
+  if (view === 'albedo') {
+    return (
+      `${subject}: facing the viewer, its directional albedo E(n·v = 1) is ${facing}${exact}; ` +
+      `<strong class="lost">${percent(single.lostFacing)}</strong> of the light is lost. ${kulla}: ${msFacing}.`
+    );
+  }
+  if (view === 'average') {
+    return (
+      `${subject}: its average albedo E_avg (cosine-weighted over view directions) is ${average}; ` +
+      `<strong class="lost">${percent(single.lostAverage)}</strong> of the light is lost. ${kulla}: ${msAverage}.`
+    );
+  }
   return (
-    `A white metal (F = 1) at roughness <strong>${r.toFixed(2)}</strong>, ${escapeHtml(GEOMETRY_NAMES[single.geometry])}, single scattering: ` +
-    `it reflects <strong class="facing">${percent(single.facing)}</strong> of the light facing the viewer${exact} ` +
-    `and <strong class="average">${percent(single.average)}</strong> on cosine-weighted average; ` +
-    `<strong class="lost">${percent(single.lostAverage)}</strong> is lost. ` +
-    `With multiple-scattering compensation (Kulla and Conty 2017): <strong class="ms-facing">${percent(compensated.facing)}</strong> and ` +
-    `<strong class="ms-average">${percent(compensated.average)}</strong>.`
+    `${subject}: it reflects ${facing} of the light facing the viewer${exact} ` +
+    `and ${average} on cosine-weighted average; <strong class="lost">${percent(single.lostAverage)}</strong> is lost. ` +
+    `${kulla}: ${msFacing} and ${msAverage}.`
   );
 }
 
