@@ -1,7 +1,8 @@
 /**
  * The playground benchmark (npm run bench; it asserts only that every run finished): on this
  * machine's WebGL (SwiftShader here), the time from a keystroke in the editor to the new picture,
- * split into the debounce, the driver's compile and link, three.js's program build and the draw;
+ * split into the debounce, the driver's compile and link, three.js's program build, the warm-up
+ * draw (the pipeline build, waited for with a fence) and the draw;
  * the time of one check run of an exercise; and the longest task while typing (the page must
  * stay responsive: the target is no task over 200 ms). Writes tests/bench/results/playground.json
  * and playground.md.
@@ -41,7 +42,7 @@ test('playground benchmark: keystroke to picture, check run, long tasks while ty
     document.addEventListener('keydown', () => (w.__keyAt = performance.now()), true);
   });
   const content = page.locator('#pg').locator('.cm-content');
-  const runs: { keyToPictureMs: number; driverMs: number; threeMs: number; drawMs: number }[] = [];
+  const runs: { keyToPictureMs: number; driverMs: number; threeMs: number; warmMs: number; drawMs: number }[] = [];
   // A comment line to type into: every keystroke below makes a text the driver has not seen (no cached program).
   await content.click();
   await page.keyboard.press('Control+End');
@@ -61,7 +62,13 @@ test('playground benchmark: keystroke to picture, check run, long tasks while ty
     await page.evaluate(() => window.__pbrRenderer!.idle());
     const r = await readout(page, '#pg');
     const keyAt = await page.evaluate(() => (window as unknown as { __keyAt: number }).__keyAt);
-    runs.push({ keyToPictureMs: r.timings.pictureAt - keyAt, driverMs: r.timings.driverMs, threeMs: r.timings.threeMs, drawMs: r.timings.drawMs });
+    runs.push({
+      keyToPictureMs: r.timings.pictureAt - keyAt,
+      driverMs: r.timings.driverMs,
+      threeMs: r.timings.threeMs,
+      warmMs: r.timings.warmMs,
+      drawMs: r.timings.drawMs,
+    });
   }
   // A typing burst: 40 characters at 60 ms each (a quick typist), then wait for the picture.
   await page.evaluate(() => ((window as unknown as { __longTasks: number[] }).__longTasks = []));
@@ -92,6 +99,7 @@ test('playground benchmark: keystroke to picture, check run, long tasks while ty
       keyToPictureMs: median(runs.map((r) => r.keyToPictureMs)),
       driverMs: median(runs.map((r) => r.driverMs)),
       threeMs: median(runs.map((r) => r.threeMs)),
+      warmMs: median(runs.map((r) => r.warmMs)),
       drawMs: median(runs.map((r) => r.drawMs)),
     },
     checksMs,
@@ -112,6 +120,7 @@ test('playground benchmark: keystroke to picture, check run, long tasks while ty
       `| of which debounce | ${COMPILE_DEBOUNCE_MS} |`,
       `| driver compile and link (reader's text) | ${m.driverMs.toFixed(0)} |`,
       `| three.js program build | ${m.threeMs.toFixed(0)} |`,
+      `| warm-up draw on one pixel, waited for without blocking (SwiftShader builds the pipeline) | ${m.warmMs.toFixed(0)} |`,
       `| draw (two spheres, composite, read-back) | ${m.drawMs.toFixed(0)} |`,
       `| one check run (fresnel-schlick) | ${checksMs.toFixed(0)} |`,
       '',

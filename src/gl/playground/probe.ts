@@ -15,6 +15,7 @@ import type { Material, Vec3 } from '../../brdf/index';
 import type { BuiltShader, ShaderFileSet } from '../core/shaderLoader';
 import { buildShader, shaderCompileError } from '../core/shaderLoader';
 import { DEFAULT_VARIANT, variantBuildOptions } from '../material/variants';
+import { gpuDone } from './fence';
 
 /** Scalar arguments of the terms, as the reference signatures take them (shaders/brdf/*.glsl). */
 export interface TermArgs {
@@ -101,7 +102,7 @@ export class PlaygroundProbe implements ProbeEvaluator {
 
   async terms(args: readonly TermArgs[]): Promise<TermValues[]> {
     const program = await this.program('terms');
-    const [a, b] = this.run(program, args.length, 2, (put) => {
+    const [a, b] = await this.run(program, args.length, 2, (put) => {
       args.forEach((x, k) => {
         put(0, k, x.NdotV, x.NdotL, x.NdotH, x.NxH2);
         put(1, k, x.VdotH, x.alpha, x.F0, x.F90);
@@ -118,7 +119,7 @@ export class PlaygroundProbe implements ProbeEvaluator {
 
   async brdf(samples: readonly BrdfSample[]): Promise<BrdfSampleValue[]> {
     const program = await this.program('brdf');
-    const [a, b] = this.run(program, samples.length, 4, (put) => {
+    const [a, b] = await this.run(program, samples.length, 4, (put) => {
       samples.forEach(({ material: m, n, v, l }, k) => {
         put(0, k, m.albedo[0], m.albedo[1], m.albedo[2], m.metallic);
         put(1, k, n[0], n[1], n[2], m.roughness);
@@ -154,22 +155,53 @@ export class PlaygroundProbe implements ProbeEvaluator {
 
   /**
    * One draw: `count` inputs packed into `blocks` stacked row blocks of an RGBA32F texture by
-   * `fill`, two RGBA32F outputs read back. The GL state is restored whatever happens.
+   * `fill`, two RGBA32F outputs read back. The read-back waits for a fence after the draw (polled
+   * between tasks, never blocking): a program's first draw is where SwiftShader builds its
+   * pipeline (up to a second here), and a read-back straight after it would hold the page's
+   * thread for all of that. The GL state is restored after the draw and after the read-back.
    */
-  private run(
+  private async run(
     program: WebGLProgram,
     count: number,
     blocks: number,
     fill: (put: (block: number, k: number, x: number, y: number, z: number, w: number) => void) => void,
-  ): Float32Array[] {
+  ): Promise<Float32Array[]> {
     if (this.disposed) throw new Error('the playground probe was disposed');
     const gl = this.gl;
     const width = Math.max(1, Math.min(MAX_WIDTH, count));
     const rows = Math.max(1, Math.ceil(count / width));
     const data = new Float32Array(width * rows * blocks * 4);
-    fill((block, k, x, y, z, w) => data.set([x, y, z, w], ((block * rows + Math.floor(k / width)) * width + (k % width)) * 4));
-    const saved = saveState(gl);
+    fill((block, k, x, y, z, w) => {
+      const at = ((block * rows + Math.floor(k / width)) * width + (k % width)) * 4;
+      data[at] = x;
+      data[at + 1] = y;
+      data[at + 2] = z;
+      data[at + 3] = w;
+    });
     const made: { textures: WebGLTexture[]; fbo: WebGLFramebuffer | null; vao: WebGLVertexArrayObject | null } = { textures: [], fbo: null, vao: null };
+    try {
+      this.draw(program, width, rows, blocks, data, made);
+      await gpuDone(gl);
+      if (gl.isContextLost()) throw new Error('the graphics context was lost');
+      return this.readOutputs(made.fbo, width, rows);
+    } finally {
+      if (made.fbo) gl.deleteFramebuffer(made.fbo);
+      if (made.vao) gl.deleteVertexArray(made.vao);
+      for (const t of made.textures) gl.deleteTexture(t);
+    }
+  }
+
+  /** The draw of run(), into two float outputs attached to `made.fbo`; the GL state is restored after it. */
+  private draw(
+    program: WebGLProgram,
+    width: number,
+    rows: number,
+    blocks: number,
+    data: Float32Array,
+    made: { textures: WebGLTexture[]; fbo: WebGLFramebuffer | null; vao: WebGLVertexArrayObject | null },
+  ): void {
+    const gl = this.gl;
+    const saved = saveState(gl);
     try {
       setNeutralState(gl);
       const input = floatTexture(gl, width, rows * blocks, data);
@@ -192,7 +224,19 @@ export class PlaygroundProbe implements ProbeEvaluator {
       gl.uniform1i(gl.getUniformLocation(program, 'uInputs'), 0);
       gl.uniform1i(gl.getUniformLocation(program, 'uRows'), rows);
       gl.drawArrays(gl.TRIANGLES, 0, 3);
-      return outputs.map((_, k) => {
+    } finally {
+      restoreState(gl, saved);
+    }
+  }
+
+  /** The two outputs of `fbo`, read back (the GL state restored after). */
+  private readOutputs(fbo: WebGLFramebuffer | null, width: number, rows: number): Float32Array[] {
+    const gl = this.gl;
+    const saved = saveState(gl);
+    try {
+      setNeutralState(gl);
+      gl.bindFramebuffer(gl.READ_FRAMEBUFFER, fbo);
+      return [0, 1].map((k) => {
         const pixels = new Float32Array(width * rows * 4);
         gl.readBuffer(gl.COLOR_ATTACHMENT0 + k);
         gl.readPixels(0, 0, width, rows, gl.RGBA, gl.FLOAT, pixels);
@@ -200,9 +244,6 @@ export class PlaygroundProbe implements ProbeEvaluator {
       });
     } finally {
       restoreState(gl, saved);
-      if (made.fbo) gl.deleteFramebuffer(made.fbo);
-      if (made.vao) gl.deleteVertexArray(made.vao);
-      for (const t of made.textures) gl.deleteTexture(t);
     }
   }
 }

@@ -21,6 +21,7 @@ import { CAMERA_DISTANCE, directionFromAngles, FOV_DEG } from '../material/view'
 import { type MaterialVariant, variantKey } from '../material/variants';
 import { composeReaderFiles } from './compose';
 import { ENERGY_GAIN_LIMIT, ENERGY_TABLE_SIZE, gainsEnergy } from './energy-lookup';
+import { gpuDone } from './fence';
 import { buildSphereShaders } from './program';
 
 export const SPHERE_UNIFORMS = defineUniforms({
@@ -199,6 +200,26 @@ export class PlaygroundView {
     composite.uniformsNeedUpdate = true;
     drawFullscreen(renderer, composite, { target: null });
     this.measures = this.measure(renderer, targets, paneWidth, height);
+  }
+
+  /**
+   * Draw `material` once on a 1 x 1 target of the spheres' format and wait (without blocking)
+   * until the GPU is past it: SwiftShader builds a program's pipeline at its first draw (about a
+   * second for the reader's sphere here), and the draw that reads the picture back right after
+   * would hold the page for all of it. Called before a new reader material is shown.
+   */
+  async warm(renderer: THREE.WebGLRenderer, material: THREE.RawShaderMaterial): Promise<void> {
+    const v = this.values;
+    if (!v) return;
+    // Into the reader's own target where there is one (the next draw writes it again before anything reads it).
+    const own = this.targets?.yours ?? null;
+    const target = own ?? floatTarget(1, 1, { name: 'pbr-playground warm-up', filter: 'nearest', depth: true });
+    try {
+      this.renderSphere(renderer, material, target, v);
+      await gpuDone(renderer.getContext() as WebGL2RenderingContext);
+    } finally {
+      if (target !== own) target.dispose();
+    }
   }
 
   /** Free the targets (the widget left the page). */

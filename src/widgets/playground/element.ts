@@ -122,6 +122,8 @@ export interface PlaygroundTimings {
   driverMs: number;
   /** three.js building its program of the last good text. */
   threeMs: number;
+  /** The warm-up draw of that program on one pixel, waited for without blocking (SwiftShader builds its pipeline then). */
+  warmMs: number;
   /** The last draw: both spheres, the composite and the read-back. */
   drawMs: number;
   /** The last check run. */
@@ -199,7 +201,7 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
     replaced: [],
     compiles: 0,
     attempts: 0,
-    timings: { driverMs: 0, threeMs: 0, drawMs: 0, checksMs: 0, pictureAt: 0 },
+    timings: { driverMs: 0, threeMs: 0, warmMs: 0, drawMs: 0, checksMs: 0, pictureAt: 0 },
   };
   private own: { store: ParamStore<Schema>; controls: Annotated[]; key: string } | null = null;
   private differenceScale = 0.1;
@@ -406,6 +408,9 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
         await this.precompile(renderer, material);
         this.state.timings.driverMs = checked - started;
         this.state.timings.threeMs = performance.now() - checked;
+        const warmed = performance.now();
+        if (seq === this.compileSeq) await this.view.warm(renderer, material);
+        this.state.timings.warmMs = performance.now() - warmed;
         if (seq !== this.compileSeq) {
           material.dispose();
           return;
