@@ -203,10 +203,13 @@ export class PlaygroundView {
   }
 
   /**
-   * Draw `material` once on a 1 x 1 target of the spheres' format and wait (without blocking)
-   * until the GPU is past it: SwiftShader builds a program's pipeline at its first draw (about a
-   * second for the reader's sphere here), and the draw that reads the picture back right after
-   * would hold the page for all of it. Called before a new reader material is shown.
+   * Draw `material` once, into the reader's own target (a 1 x 1 one before the first draw), and
+   * wait (without blocking) until the GPU is past it: SwiftShader builds a program's pipeline at
+   * its first draw (about a second for the reader's sphere here), and the draw that reads the
+   * picture back right after would hold the page for all of it. A 1 x 1 target of the same format
+   * left about a quarter of that to the real draw (measured: 236 ms, against 194 ms after a
+   * warm-up into the real target), so the real target is used where there is one. Called before
+   * a new reader material is shown.
    */
   async warm(renderer: THREE.WebGLRenderer, material: THREE.RawShaderMaterial): Promise<void> {
     const v = this.values;
