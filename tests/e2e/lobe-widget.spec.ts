@@ -441,3 +441,87 @@ test('screenshot golden', async ({ page }) => {
   // or moved curve fails).
   await expect(page.locator('#lobe')).toHaveScreenshot('lobe-default.png', { maxDiffPixelRatio: 0.001 });
 });
+
+/** Page coordinates of the direction at `deg` from the normal (positive: the mirror's side), `r` plot units out. */
+async function plotPoint(page: Page, deg: number, r: number): Promise<{ x: number; y: number }> {
+  return page.evaluate(
+    ([d, radius]) => {
+      const svg = document.querySelector('#lobe')!.shadowRoot!.querySelector<SVGSVGElement>('svg.overlay')!;
+      const p = new DOMPoint(320 + radius * Math.sin((d * Math.PI) / 180), 298 - radius * Math.cos((d * Math.PI) / 180)).matrixTransform(svg.getScreenCTM()!);
+      return { x: p.x, y: p.y };
+    },
+    [deg, r] as const,
+  );
+}
+
+/**
+ * Distance (plot units) from the read-out's dot on `part` to the drawn curve of that part: the
+ * dot is the curve's value at the read-out's angle when it lies on the curve.
+ */
+async function dotOffCurve(page: Page, part: 'total' | 'specular' | 'diffuse'): Promise<number> {
+  return page.evaluate((name) => {
+    const root = document.querySelector('#lobe')!.shadowRoot!;
+    const dot = root.querySelector(`.readout-dot.dot-${name}`)!;
+    const path = root.querySelector<SVGPathElement>(`path.curve-${name}`)!;
+    const cx = Number(dot.getAttribute('cx'));
+    const cy = Number(dot.getAttribute('cy'));
+    let best = Number.POSITIVE_INFINITY;
+    const len = path.getTotalLength();
+    for (let s = 0; s <= len; s += 0.25) {
+      const p = path.getPointAtLength(s);
+      best = Math.min(best, Math.hypot(p.x - cx, p.y - cy));
+    }
+    return best;
+  }, part);
+}
+
+test.describe('the direction read-out', () => {
+  test.use({ hasTouch: true });
+  const line = (page: Page) => page.locator('#lobe .point-readout');
+
+  test('hovering reads every curve at the pointer, a tap pins it, a second tap moves it, a tap outside clears it', async ({ page }) => {
+    await page.goto(PAGE);
+    await expect(line(page)).toBeHidden();
+    let p = await plotPoint(page, 30, 120);
+    await page.mouse.move(p.x, p.y);
+    await expect(line(page)).toHaveText(/^Toward θl = 30°: total \S+ · specular \S+ · diffuse \S+ · compared total \S+ sr⁻¹$/);
+    // Each dot is on its curve (the curve is drawn through samples 1° or less apart, as straight
+    // segments: within 1 plot unit of the exact value's point at this radius).
+    for (const part of ['total', 'specular', 'diffuse'] as const) expect(await dotOffCurve(page, part)).toBeLessThan(1);
+    // The mouse leaving a hover read-out clears it.
+    await page.mouse.move(1, 1);
+    await expect(line(page)).toBeHidden();
+    p = await plotPoint(page, 45, 120);
+    await page.touchscreen.tap(p.x, p.y);
+    await expect(line(page)).toHaveText(/^Toward θl = 45°:/);
+    const q = await plotPoint(page, 10, 120);
+    await page.mouse.move(q.x, q.y);
+    await page.mouse.move(1, 1);
+    await expect(line(page), 'a pinned read-out stays while a mouse passes').toHaveText(/^Toward θl = 45°:/);
+    p = await plotPoint(page, -20, 120);
+    await page.touchscreen.tap(p.x, p.y);
+    await expect(line(page)).toHaveText(/^Toward θl = [−-]20°:/);
+    const heading = (await page.locator('h1').boundingBox())!;
+    await page.touchscreen.tap(heading.x + 5, heading.y + heading.height / 2);
+    await expect(line(page)).toBeHidden();
+  });
+
+  test('arrow keys move it from the mirror direction, with a focus ring and a live line; Escape clears it', async ({ page }) => {
+    await page.goto(PAGE);
+    const target = page.locator('#lobe').getByRole('slider', { name: /^Read-out direction/ });
+    await target.focus();
+    await page.keyboard.press('ArrowRight');
+    // theta_v = 60: the mirror is at 60°, the first step 1° beyond it.
+    await expect(line(page)).toHaveText(/^Toward θl = 61°:/);
+    await expect(line(page)).toHaveAttribute('aria-live', 'polite');
+    await expect(target).toHaveAttribute('aria-valuenow', '61');
+    await page.keyboard.press('PageDown');
+    await expect(line(page)).toHaveText(/^Toward θl = 51°:/);
+    const stroke = () => target.evaluate((el) => getComputedStyle(el).stroke);
+    expect(await stroke()).not.toBe('none');
+    await page.keyboard.press('Escape');
+    await expect(line(page)).toBeHidden();
+    await target.blur();
+    expect(await stroke()).toBe('none');
+  });
+});

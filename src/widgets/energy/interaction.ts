@@ -33,6 +33,8 @@ export interface CursorTarget {
   /** Pin the cursor where it is (true), or send it back to rest (false). */
   /** Pin where it is (true), or back to rest (false). */
   setPinned(pinned: boolean): void;
+  /** The mouse left the plot with nothing pinned (a hover read-out may go; the energy cursor stays). */
+  left?(): void;
 }
 
 /** What a pinned cursor needs from its plot: where a pointer is, a move by keys, and pin or unpin. */
@@ -43,6 +45,8 @@ export interface PinnedCursor {
   key(key: string): boolean;
   /** Pin where it is (true), or back to rest (false). */
   setPinned(pinned: boolean): void;
+  /** The mouse left the plot with nothing pinned (a hover read-out may go; the energy cursor stays). */
+  left?(): void;
 }
 
 /**
@@ -65,6 +69,9 @@ export function installPinnedCursor(target: Element, cursor: PinnedCursor): void
   target.addEventListener('pointermove', (e) => {
     const p = e as PointerEvent;
     if (p.pointerType === 'mouse' && !pinned) cursor.pointTo(p.clientX, p.clientY);
+  });
+  target.addEventListener('pointerleave', (e) => {
+    if ((e as PointerEvent).pointerType === 'mouse' && !pinned) cursor.left?.();
   });
   target.addEventListener('pointerdown', (e) => {
     const p = e as PointerEvent;

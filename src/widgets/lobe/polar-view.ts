@@ -11,6 +11,7 @@ import { LOBE_FRAME, angleTicks, gridArcPath, placeRayLabels, polarPoint, radial
 import { setAttrs, svgEl, svgText } from '../base/svg';
 import { installThetaKeys, installThetaPointer, type ThetaInput } from './interaction';
 import { polarText, type LobeView, type LobeViewState } from './readout';
+import { DirectionReadout } from './point-readout';
 
 type CurveName = 'diffuse' | 'specular' | 'total' | 'compareTotal' | 'compareSpecular';
 type Part = 'diffuse' | 'specular' | 'total';
@@ -35,6 +36,8 @@ export class PolarLobeView implements LobeView {
   private readonly curve: Record<CurveName, SVGPathElement>;
   private readonly handle: SVGCircleElement;
   private readonly hit: SVGLineElement;
+  /** the read-out of the curves toward one direction (hover, tap, keys) */
+  readonly directionReadout: DirectionReadout;
 
   constructor(host: HTMLElement, input: ThetaInput) {
     const F = LOBE_FRAME;
@@ -78,6 +81,7 @@ export class PolarLobeView implements LobeView {
       },
       og,
     );
+    this.directionReadout = new DirectionReadout(this.overlay, og, host);
     installThetaPointer(this.overlay, this.handle, this.hit, input);
     installThetaKeys(this.handle, input);
   }
@@ -92,6 +96,7 @@ export class PolarLobeView implements LobeView {
     this.curve.compareTotal.setAttribute('d', compare ? radialPath(partPoints(compare.samples, 'total'), axis) : '');
     this.curve.compareSpecular.setAttribute('d', compare ? radialPath(partPoints(compare.samples, 'specular'), axis) : '');
     this.drawRays(plot, axis, state);
+    this.directionReadout.render(plot, axis);
     this.updateHandle(plot.input.thetaDeg);
     const text = polarText(plot, state);
     this.title.textContent = text.title;
