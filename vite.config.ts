@@ -1,6 +1,7 @@
 import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { defineConfig, type Plugin } from 'vite';
 import { VitePWA } from 'vite-plugin-pwa';
+import { earlyModeScript } from './src/state/pageMode.ts';
 import { lessonsPlugin } from './src/site/plugin.ts';
 
 /**
@@ -86,6 +87,24 @@ export function widgetsOfPage(): Plugin {
   };
 }
 
+/**
+ * Projector mode before the first paint: every page with the projector toggle gets, first in its
+ * head, the classic script that sets the mode (src/state/pageMode.ts earlyModeScript); its module
+ * scripts come too late on a slow connection.
+ */
+export function projectorEarly(): Plugin {
+  return {
+    name: 'pbr-projector-early',
+    transformIndexHtml: {
+      order: 'pre',
+      handler(html) {
+        if (!html.includes('class="projector-toggle"')) return [];
+        return [{ tag: 'script', children: earlyModeScript(), injectTo: 'head-prepend' as const }];
+      },
+    },
+  };
+}
+
 /** An @pmndrs/assets environment module: `export default 'data:application/exr;base64,...'`. */
 const EXR_MODULE = /[\\/]@pmndrs[\\/]assets[\\/]hdri[\\/]([\w-]+)\.exr\.js$/;
 
@@ -153,7 +172,7 @@ export const THREE_BY_MODULE = [{ find: /^three$/, replacement: 'three/src/Three
 export default defineConfig(({ command }) => ({
   // Built pages reference their assets relatively (../assets/...), so the site works from any path.
   base: command === 'build' ? './' : '/',
-  plugins: [lessonsPlugin(), widgetsOfPage(), exrFiles(), ...offlinePlugin(), openingNote()],
+  plugins: [lessonsPlugin(), projectorEarly(), widgetsOfPage(), exrFiles(), ...offlinePlugin(), openingNote()],
   // Lit's production build in dev too: its development build warns in the console ("Lit is in
   // dev mode"), and every widget's console output is part of what the tests check.
   resolve: { conditions: ['module', 'browser', 'production'], alias: THREE_BY_MODULE },

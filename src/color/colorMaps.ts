@@ -3,6 +3,7 @@
  * between them: what sampleColorMap computes, what the shaders that get the stops as a uniform
  * array do, and what a CSS linear-gradient of the same stops shows.
  */
+import { deltaE76, srgbToLab } from './lab';
 import { hexToSrgb, type RGB } from './srgb';
 
 export interface ColorMap {
@@ -45,6 +46,63 @@ export const ERROR_RAMP: ColorMap = {
   name: 'error ramp',
   stops: ['#0d0887', '#2a788e', '#7ad151', '#fde725', '#ffffff'].map(hexToSrgb),
 };
+
+/**
+ * The flare a projector map is made for: black at a tenth of white (10:1), a projector in a
+ * classroom with the lights on. Projector contrast in a lit room is commonly 5:1 to 30:1
+ * (the ANSI contrast of the projector itself is far higher, the room's light on the screen sets
+ * it); 10:1 is the middle of that range, and tests/unit/color/colorMaps.test.ts checks the maps
+ * at 20:1 and 10:1.
+ */
+export const PROJECTOR_FLARE = 0.1;
+
+/** Samples of a map's path when measuring its length in ΔE (the path between stops is straight in sRGB, so this is plenty). */
+const PATH_SAMPLES = 2048;
+
+/**
+ * The map's colours from t = `start` to 1, respaced so that equal steps of t are equal steps of
+ * ΔE*ab under `flare`: what a projector in a lit room shows as evenly spaced. The flare lifts
+ * the dark end, where the dark-background maps spend their first stops, so those stops look
+ * alike there; spacing by the flared distance gives every step the same visible difference,
+ * and a `start` above 0 skips the near-black part no stop spacing can rescue (inside one
+ * segment). Same number of stops as the map (the shaders' uniform arrays have that length).
+ */
+export function respacedForFlare(map: ColorMap, flare: number, start = 0): ColorMap {
+  const at = (i: number) => start + ((1 - start) * i) / PATH_SAMPLES;
+  const arc = [0];
+  let prev = srgbToLab(sampleColorMap(map, at(0)), flare);
+  for (let i = 1; i <= PATH_SAMPLES; i++) {
+    const next = srgbToLab(sampleColorMap(map, at(i)), flare);
+    arc.push(arc[i - 1]! + deltaE76(prev, next));
+    prev = next;
+  }
+  const n = map.stops.length;
+  const stops = Array.from({ length: n }, (_, k) => sampleColorMap(map, at(sampleAtArc(arc, (arc[PATH_SAMPLES]! * k) / (n - 1)))));
+  return { name: `${map.name}, projector`, stops };
+}
+
+/** The fractional sample index where the cumulative arc length `arc` reaches `length`. */
+function sampleAtArc(arc: readonly number[], length: number): number {
+  let lo = 0;
+  let hi = arc.length - 1;
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >> 1;
+    if (arc[mid]! < length) lo = mid;
+    else hi = mid;
+  }
+  const span = arc[hi]! - arc[lo]!;
+  return span > 0 ? lo + (length - arc[lo]!) / span : lo;
+}
+
+/**
+ * The projector versions of the maps (respacedForFlare at PROJECTOR_FLARE). Each `start` is the
+ * one that made the smallest of 32 equal steps largest under that flare, in a sweep of 0 to 0.2
+ * by 0.02 (tests/unit/color/colorMaps.test.ts asserts the gain): viridis needs none, inferno
+ * loses its near-black tenth, the error ramp the first 4 %.
+ */
+export const VIRIDIS_PROJECTOR = respacedForFlare(VIRIDIS, PROJECTOR_FLARE);
+export const INFERNO_PROJECTOR = respacedForFlare(INFERNO, PROJECTOR_FLARE, 0.1);
+export const ERROR_RAMP_PROJECTOR = respacedForFlare(ERROR_RAMP, PROJECTOR_FLARE, 0.04);
 
 /** The colour at t in [0, 1] (clamped; NaN reads as 0). */
 export function sampleColorMap(map: ColorMap, t: number): RGB {

@@ -5,44 +5,23 @@
  * and into the widgets' `--pbr-*` custom properties, which inherit into their shadow roots, so
  * the widgets follow without script.
  *
- * The mode comes from the URL (`?projector` or `?projector=1` on, `?projector=0` off), else from
- * what the reader chose last (localStorage), else off; a choice from the URL is remembered too.
+ * The mode at load comes from src/state/pageMode.ts (the URL, else the reader's last choice, else
+ * off); a choice from the URL is remembered too.
  * Every `.projector-toggle` button (the page header's) switches it and shows it in aria-pressed.
  * A change fires MODE_EVENT on the document, for anything drawn by script that must follow.
  */
 import './projector.css';
+import { applyModeAtLoad, MODE_ATTRIBUTE, MODE_NAMES, type PageMode } from '../state/pageMode';
 
-export type PageMode = 'default' | 'projector';
-
-export const MODE_ATTRIBUTE = 'data-pbr-mode';
-export const MODE_STORAGE_KEY = 'pbr-lab:mode';
-export const MODE_URL_PARAM = 'projector';
+export type { PageMode };
+export { MODE_ATTRIBUTE };
 /** Fired on `document` when the mode changes; `detail` is the new PageMode. */
 export const MODE_EVENT = 'pbr-modechange';
 const TOGGLE_SELECTOR = '.projector-toggle';
-const OFF_VALUES = new Set(['0', 'false', 'off', 'no']);
-
-/** The mode a query string asks for (`?projector`, `?projector=0`, ...), or null when it says nothing. */
-export function modeFromSearch(search: string): PageMode | null {
-  const params = new URLSearchParams(search);
-  if (!params.has(MODE_URL_PARAM)) return null;
-  const value = (params.get(MODE_URL_PARAM) ?? '').trim().toLowerCase();
-  return OFF_VALUES.has(value) ? 'default' : 'projector';
-}
-
-/** The mode the reader chose last, or null (nothing stored, or storage refused). */
-export function storedMode(): PageMode | null {
-  try {
-    const v = localStorage.getItem(MODE_STORAGE_KEY);
-    return v === 'projector' || v === 'default' ? v : null;
-  } catch {
-    return null;
-  }
-}
 
 function storeMode(mode: PageMode): void {
   try {
-    localStorage.setItem(MODE_STORAGE_KEY, mode);
+    localStorage.setItem(MODE_NAMES.storageKey, mode);
   } catch {
     // Storage refused (private mode, a sandboxed frame): the mode lasts for this page only.
   }
@@ -76,8 +55,8 @@ export function setMode(mode: PageMode, remember = true): void {
  */
 function forgetUrlMode(): void {
   const url = new URL(location.href);
-  if (!url.searchParams.has(MODE_URL_PARAM)) return;
-  url.searchParams.delete(MODE_URL_PARAM);
+  if (!url.searchParams.has(MODE_NAMES.urlParam)) return;
+  url.searchParams.delete(MODE_NAMES.urlParam);
   history.replaceState(history.state, '', url);
 }
 
@@ -92,10 +71,10 @@ export function installProjectorToggles(): void {
   syncToggles(currentMode());
 }
 
-/** The mode at load: the URL's (remembered), else the stored one, else off. */
+/** The mode at load (src/state/pageMode.ts; the head's early script has set it already), a link's choice remembered, and the toggles wired. */
 export function initProjectorMode(): void {
-  const fromUrl = modeFromSearch(location.search);
-  setMode(fromUrl ?? storedMode() ?? 'default', fromUrl !== null);
+  const { mode, fromUrl } = applyModeAtLoad(MODE_NAMES, location.search);
+  setMode(mode, fromUrl);
   installProjectorToggles();
 }
 

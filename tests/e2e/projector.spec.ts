@@ -3,7 +3,10 @@
  * `?projector=0` off, the header's toggle switches it by keyboard, the choice survives a reload,
  * and it makes the page's type, the widgets' type, the plot lines and the controls larger through
  * the widgets' --pbr-* custom properties. axe's colour-contrast rule passes on a lesson in both
- * modes.
+ * modes. The WebGL pictures follow the mode too (src/gl/core/canvasTheme.ts): the backdrop, the
+ * heat maps and the 3D lobe's colours, live, and back to the same pixels; and a remembered mode is
+ * set before the page's first frame (src/state/pageMode.ts), so a projector never shows the default
+ * look first.
  *
  * Tolerances: computed sizes are CSS px with fractional parts (17px x 1.3 = 22.1px), so ratios
  * are compared to 2 decimals (toBeCloseTo(x, 2): within 0.005); a checkbox's box after zoom is
@@ -11,7 +14,9 @@
  */
 import { expect, test, type Page } from '@playwright/test';
 import { createRequire } from 'node:module';
-import { waitIdle } from './helpers';
+import { canvasPixels, waitIdle } from './helpers';
+import type { ColorMap } from '../../src/color/colorMaps';
+import { type CanvasTheme, DEFAULT_CANVAS_THEME, PROJECTOR_CANVAS_THEME } from '../../src/gl/core/canvasTheme';
 
 const LESSON = '/lessons/06-cook-torrance.html';
 /** The factors projector.css sets: --pbr-text-scale and the page's type (root font size too), --pbr-line-scale, --pbr-control-scale. */
@@ -162,3 +167,102 @@ for (const query of ['?projector=0', '?projector']) {
     expect(await contrastViolations(page)).toEqual([]);
   });
 }
+
+const CANVASES = '/tests/e2e/fixtures/projector-canvases.html';
+const WIDGETS = ['#m', '#f', '#l'] as const;
+
+/** sRGB bytes of a '#rrggbb' colour. */
+function bytes(hex: string): number[] {
+  const n = Number.parseInt(hex.slice(1), 16);
+  return [(n >> 16) & 255, (n >> 8) & 255, n & 255];
+}
+
+/** What each fixture widget shows that the theme decides: its canvas's corner (backdrop) pixel, the colour stops of its CSS colour bars. */
+async function themed(page: Page): Promise<{ corners: number[][]; heatLegend: number[][]; keyView: number[]; keySurface: number[][] }> {
+  return page.evaluate((widgets) => {
+    const rgbs = (css: string) => [...css.matchAll(/rgb\((\d+),? (\d+),? (\d+)\)/g)].map((m) => [1, 2, 3].map((i) => Number(m[i])));
+    const shadow = (sel: string) => document.querySelector(sel)!.shadowRoot!;
+    const corners = widgets.map((sel) => {
+      const canvas = shadow(sel).querySelector('canvas')!;
+      return [...canvas.getContext('2d')!.getImageData(1, 1, 1, 1).data.slice(0, 3)];
+    });
+    const bg = (sel: string, part: string) =>
+      getComputedStyle(shadow(sel).querySelector(part)!).backgroundImage || getComputedStyle(shadow(sel).querySelector(part)!).backgroundColor;
+    return {
+      corners,
+      heatLegend: rgbs(bg('#f', '.legend .bar')),
+      keyView: rgbs(getComputedStyle(shadow('#l').querySelector('.key-view')!).backgroundColor)[0]!,
+      keySurface: rgbs(bg('#l', '.key-surface')),
+    };
+  }, WIDGETS);
+}
+
+/** A map's stops as the CSS gradient carries them (8-bit). */
+const stopBytes = (map: ColorMap) => map.stops.map((c) => c.map((x) => Math.round(x * 255)));
+
+async function expectTheme(page: Page, theme: CanvasTheme): Promise<void> {
+  const t = await themed(page);
+  // The backdrop is a clear colour through three.js's sRGB output: within 1 of the hex per channel (8-bit rounding).
+  const want = bytes(theme.background);
+  for (const c of t.corners) for (let i = 0; i < 3; i++) expect(Math.abs(c[i]! - want[i]!)).toBeLessThanOrEqual(1);
+  expect(t.heatLegend).toEqual(stopBytes(theme.heat));
+  expect(t.keySurface).toEqual(stopBytes(theme.surface));
+  expect(t.keyView).toEqual(bytes(`#${theme.arrows.view.toString(16).padStart(6, '0')}`));
+}
+
+async function hashes(page: Page): Promise<number[]> {
+  const out: number[] = [];
+  for (const sel of WIDGETS) out.push((await canvasPixels(page, sel)).hash);
+  return out;
+}
+
+async function openCanvases(page: Page, query: string): Promise<void> {
+  // Tall enough for all three widgets: only what is in view is drawn.
+  await page.setViewportSize({ width: 1280, height: 2600 });
+  await page.goto(`${CANVASES}${query}`);
+  await page.waitForFunction(() => customElements.get('pbr-lobe') !== undefined && customElements.get('pbr-furnace') !== undefined);
+  await waitIdle(page);
+  // The 3D lobe loads its GL part on first show: wait for its first frame, then for everything.
+  await page.waitForFunction(() => Object.keys(window.__pbrRenderer?.stats.perWidget ?? {}).some((k) => k.endsWith('-3d')));
+  await waitIdle(page);
+}
+
+test('the WebGL pictures follow the mode, live: light backdrop, projector colour maps and arrows, then the same pixels back', async ({ page }) => {
+  test.setTimeout(120_000);
+  await openCanvases(page, '?projector=0');
+  await expectTheme(page, DEFAULT_CANVAS_THEME);
+  const plain = await hashes(page);
+
+  await page.getByRole('button', { name: 'Projector mode' }).click();
+  await waitIdle(page);
+  await expectTheme(page, PROJECTOR_CANVAS_THEME);
+  const projected = await hashes(page);
+  for (let i = 0; i < WIDGETS.length; i++) expect(projected[i], `${WIDGETS[i]} drew again`).not.toBe(plain[i]);
+
+  // Nothing kept from the other mode: switching back gives the default pictures pixel for pixel.
+  await page.getByRole('button', { name: 'Projector mode' }).click();
+  await waitIdle(page);
+  await expectTheme(page, DEFAULT_CANVAS_THEME);
+  expect(await hashes(page)).toEqual(plain);
+});
+
+test('a page opened in projector mode draws its pictures in it from the first frame', async ({ page }) => {
+  test.setTimeout(120_000);
+  await openCanvases(page, '?projector');
+  await expectTheme(page, PROJECTOR_CANVAS_THEME);
+});
+
+test('a remembered projector mode is set before the first frame of the page (no flash of the default look)', async ({ page }) => {
+  await page.addInitScript(() => {
+    localStorage.setItem('pbr-lab:mode', 'projector');
+    // The mode as the first animation frame sees it: what the first paint shows.
+    requestAnimationFrame(() => {
+      (window as unknown as { firstFrameMode: string | null }).firstFrameMode = document.documentElement.getAttribute('data-pbr-mode');
+    });
+  });
+  for (const url of [LESSON, '/', '/playground.html']) {
+    await page.goto(url);
+    await page.waitForFunction(() => 'firstFrameMode' in window);
+    expect(await page.evaluate(() => (window as unknown as { firstFrameMode: string | null }).firstFrameMode), url).toBe('projector');
+  }
+});

@@ -19,7 +19,7 @@
 import * as constants from '../../brdf/constants';
 import { PCG_INCREMENT, PCG_MULTIPLIER, PCG_OUTPUT_MULTIPLIER } from '../../brdf/integrate/random';
 import { SOBOL_BITS } from '../furnace/estimator';
-import { FURNACE_VIEW_MODES, HEAT_STOPS } from '../furnace/heatmap';
+import { FURNACE_VIEW_MODES, HEAT_STOP_COUNT } from '../furnace/heatmap';
 import { FURNACE_MAX_COLUMNS, FURNACE_MAX_ROWS, FURNACE_SPHERE_MARGIN } from '../furnace/layout';
 import * as ibl from '../ibl/constants';
 import { MAX_LIGHTS } from '../material/constants';
@@ -109,7 +109,7 @@ export const GLSL_CONSTANT_GROUPS: readonly GlslConstantGroup[] = Object.freeze(
     FURNACE_MAX_COLUMNS: ['int', FURNACE_MAX_COLUMNS],
     FURNACE_MAX_ROWS: ['int', FURNACE_MAX_ROWS],
     FURNACE_SPHERE_MARGIN: ['float', FURNACE_SPHERE_MARGIN],
-    FURNACE_HEAT_STOPS: ['int', HEAT_STOPS.length],
+    FURNACE_HEAT_STOPS: ['int', HEAT_STOP_COUNT],
   }),
   // 'heat-map' is FURNACE_VIEW_HEAT in shaders/furnace/display.frag.
   ids('src/gl/furnace/heatmap.ts', 'FURNACE_VIEW', FURNACE_VIEW_MODES, (v) => glslSymbol(v.replace(/-map$/, ''))),

@@ -26,6 +26,7 @@
  *
  * `window.__pbrRenderer` exposes `stats` (frames, drawCalls, perWidget) and `idle()` for tests.
  */
+import { onCanvasThemeChange } from './canvasTheme';
 import * as THREE from 'three';
 import { installShaderErrorReporting } from './programs';
 
@@ -191,6 +192,8 @@ export class PageRenderer {
     this.watchDevicePixelRatio();
     // A printed lesson shows every widget, not only those the reader scrolled to.
     window.addEventListener('beforeprint', () => this.drawForPrint());
+    // Every picture reads the canvas theme as it draws: a new page mode draws them all again.
+    onCanvasThemeChange(() => this.invalidateAll());
   }
 
   /**

@@ -2,11 +2,13 @@
  * The furnace's heat map of |1 - L_out|: a log scale and its colours, defined once here for the
  * shader (uniforms of shaders/furnace/display.frag) and the DOM legend (a CSS gradient).
  *
- * Colours: src/color/colorMaps.ts's INFERNO, interpolated linearly in sRGB between its stops.
+ * Colours: the canvas theme's heat map (src/gl/core/canvasTheme.ts: src/color/colorMaps.ts's
+ * INFERNO, or its projector respacing), interpolated linearly in sRGB between its stops.
  * Dark = no error, bright = large error.
  */
-import { INFERNO, colorMapCss, sampleColorMap } from '../../color/colorMaps';
+import { type ColorMap, INFERNO, colorMapCss, sampleColorMap } from '../../color/colorMaps';
 import type { RGB } from '../../color/srgb';
+import { canvasTheme } from '../core/canvasTheme';
 
 /** What the furnace's panels show (uView of shaders/furnace/display.frag: FURNACE_VIEW_IMAGE, FURNACE_VIEW_HEAT). */
 export const FURNACE_VIEW_MODES = ['image', 'heat-map'] as const;
@@ -16,8 +18,13 @@ export type FurnaceViewMode = (typeof FURNACE_VIEW_MODES)[number];
 export const HEAT_LOG_MIN = -4;
 export const HEAT_LOG_MAX = 0;
 
-/** The map's colours (sRGB), stop k at position k / (n - 1): uStops of the display shader. */
-export const HEAT_STOPS: readonly RGB[] = INFERNO.stops;
+/** The map of the page's mode; its colours (sRGB, stop k at k / (n - 1)) are uStops of the display shader. */
+export function heatMap(): ColorMap {
+  return canvasTheme().heat;
+}
+
+/** Stops of the map in every mode (checked by tests/unit/color/colorMaps.test.ts): the length of uStops. */
+export const HEAT_STOP_COUNT = INFERNO.stops.length;
 
 /** Position in [0, 1] of an error on the scale (the shader's formula). */
 export function heatPosition(error: number): number {
@@ -26,13 +33,13 @@ export function heatPosition(error: number): number {
 }
 
 /** The colour (sRGB) at position t, as the shader interpolates it. */
-export function heatColour(t: number): RGB {
-  return sampleColorMap(INFERNO, t);
+export function heatColour(t: number, map: ColorMap = heatMap()): RGB {
+  return sampleColorMap(map, t);
 }
 
 /** The legend's CSS gradient, left = 10^HEAT_LOG_MIN. */
-export function heatGradientCss(): string {
-  return colorMapCss(INFERNO);
+export function heatGradientCss(map: ColorMap = heatMap()): string {
+  return colorMapCss(map);
 }
 
 /** Legend ticks: each power of ten on the scale, with its position in [0, 1]. */

@@ -12,11 +12,11 @@
  * while `more`, and tells the renderer whether the frame has a new picture (`shown`); `restart`
  * after a change of the scene, `contextRestored` after a lost context came back.
  */
-import * as THREE from 'three';
+import type * as THREE from 'three';
 import type { Vec3 } from '../../brdf/index';
 import { hexToLinear } from '../../color/srgb';
 import type { FurnaceScalars } from '../../state/furnace';
-import { BACKGROUND } from '../material/view';
+import { canvasTheme } from '../core/canvasTheme';
 import { compileWait, PRESENT_INTERVAL_MS, runSteps, type Steps } from '../core/gpuSteps';
 import { dfgLutSteps } from '../lut/dfgLut';
 import { FurnaceView, type FurnaceScene, type FurnaceViewMode } from './view';
@@ -59,7 +59,6 @@ const BLANK: EnergyStats = { centre: Number.NaN, min: Number.NaN, max: Number.Na
 
 export class FurnaceProgress {
   private readonly view = new FurnaceView();
-  private readonly background = new THREE.Color(BACKGROUND);
   private configDirty = true;
   private fastDone = false;
   private batch = FIRST_BATCH;
@@ -193,7 +192,7 @@ export class FurnaceProgress {
   }
 
   private composite(renderer: THREE.WebGLRenderer, width: number, height: number, layout: CanvasLayout, mode: FurnaceViewMode): void {
-    this.view.composite(renderer, width, height, layout, mode, this.background);
+    this.view.composite(renderer, width, height, layout, mode, canvasTheme());
     this.lastPicture = { at: performance.now(), width, height };
     this.pictureWanted = false;
   }

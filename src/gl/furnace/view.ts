@@ -14,7 +14,7 @@
  * model, multi-scatter) in the page's program cache and shared by every furnace on a page.
  */
 import type * as THREE from 'three';
-import { Vector4 } from 'three';
+import { Color, Vector4 } from 'three';
 import type { GeometryModel, Vec3 } from '../../brdf/index';
 import { REC709_LUMINANCE } from '../../color/luminance';
 import { compileFullscreen, drawFullscreen } from '../core/fullscreenPass';
@@ -27,7 +27,8 @@ import { getDfgLut } from '../lut/dfgLut';
 import { getEnergyTexture } from '../material/energyTexture';
 import { variantDefines, variantFromModel } from '../material/variants';
 import { FURNACE_RADIANCE } from './estimator';
-import { FURNACE_VIEW_MODES, HEAT_LOG_MAX, HEAT_LOG_MIN, HEAT_STOPS, type FurnaceViewMode } from './heatmap';
+import { FURNACE_VIEW_MODES, HEAT_LOG_MAX, HEAT_LOG_MIN, HEAT_STOP_COUNT, type FurnaceViewMode } from './heatmap';
+import type { CanvasTheme } from '../core/canvasTheme';
 import { FURNACE_MAX_COLUMNS, FURNACE_MAX_ROWS, targetSize, type CanvasLayout, type TargetSize } from './layout';
 
 export type { FurnaceViewMode };
@@ -89,7 +90,7 @@ const DISPLAY = defineUniforms({
   uPitch: vec2(1, 1),
   uLuminance: vec3(...REC709_LUMINANCE),
   uLogRange: vec2(HEAT_LOG_MIN, HEAT_LOG_MAX),
-  uStops: vec3Array(HEAT_STOPS.length, (i) => HEAT_STOPS[i]!),
+  uStops: vec3Array(HEAT_STOP_COUNT), // the theme's heat map, set per composite
 });
 /** The energy table of the Kulla-Conty lobe (src/gl/material/energyTexture.ts), with multi-scatter. */
 const ENERGY = { uEnergyTable: texture() };
@@ -143,6 +144,7 @@ function setSpheres(u: SphereUniforms, s: FurnaceScene): void {
 const scratchScissor = new Vector4();
 
 export class FurnaceView {
+  private readonly background = new Color();
   private sums: [THREE.WebGLRenderTarget, THREE.WebGLRenderTarget] | null = null;
   private fast: THREE.WebGLRenderTarget | null = null;
   private current = 0;
@@ -252,15 +254,16 @@ export class FurnaceView {
 
   /**
    * Draw both panels into the canvas rectangle the page renderer set (width x height device
-   * pixels): the clear colour behind, then one draw per panel.
+   * pixels) in the theme's colours: its background behind, then one draw per panel.
    */
-  composite(renderer: THREE.WebGLRenderer, width: number, height: number, layout: CanvasLayout, view: FurnaceViewMode, background: THREE.Color): void {
+  composite(renderer: THREE.WebGLRenderer, width: number, height: number, layout: CanvasLayout, view: FurnaceViewMode, theme: CanvasTheme): void {
     const s = this.state;
     if (!s || !this.sums || !this.fast) return;
-    renderer.setClearColor(background, 1);
+    renderer.setClearColor(this.background.set(theme.background), 1);
     renderer.clear(true, false, false);
     const scale = Math.min(width / layout.width, height / layout.height);
     const { material, uniforms: u } = displayProgram();
+    DISPLAY.set(u, { uStops: theme.heat.stops });
     setGrid(u, s);
     u.uColumns.value = s.roughness.length;
     u.uView.value = FURNACE_VIEW_MODES.indexOf(view);

@@ -4,6 +4,7 @@
  * names them); no shader repeats one of these numbers as a literal.
  */
 import { ERROR_RAMP, colorMapCss, type ColorMap } from '../../color/colorMaps';
+import { canvasTheme } from '../core/canvasTheme';
 import { REC709_LUMINANCE } from '../../color/luminance';
 
 /** Side of a face of the environment cube map, level 0 (a 512 x 256 map has about as many texels). */
@@ -87,13 +88,16 @@ export const SH_A1 = (2 * Math.PI) / 3;
 export const SH_A2 = Math.PI / 4;
 
 /**
- * The heat-map ramp of the comparisons (src/color/colorMaps.ts ERROR_RAMP). The shader gets its
- * stops as a uniform array and the legend as a CSS gradient (heatRampCss), from this one map.
+ * The heat-map ramp of the comparisons: the canvas theme's error map (src/gl/core/canvasTheme.ts:
+ * src/color/colorMaps.ts ERROR_RAMP, or its projector respacing). The shader gets its stops as a
+ * uniform array (set at each display, src/gl/ibl/display.ts) and the legend as a CSS gradient
+ * (heatRampCss), from the same map. HEAT_RAMP is the default mode's; every mode's ramp has its
+ * number of stops (the shader's array length).
  */
 export const HEAT_RAMP: ColorMap = ERROR_RAMP;
 
-export function heatRampCss(): string {
-  return colorMapCss(HEAT_RAMP);
+export function heatRampCss(map: ColorMap = canvasTheme().error): string {
+  return colorMapCss(map);
 }
 
 /** What shaders/ibl/iblDisplay.frag draws (uMode); GLSL compares it with DISPLAY_<MODE>. */

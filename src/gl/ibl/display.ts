@@ -8,7 +8,7 @@ import type { Vec3 } from '../../brdf/index';
 import { compileFullscreen, drawFullscreen } from '../core/fullscreenPass';
 import { startWarmUp } from '../core/gpuSteps';
 import { toneMappingId, type ToneMapping } from '../core/toneMapping';
-import { BACKGROUND } from '../material/view';
+import { canvasTheme } from '../core/canvasTheme';
 import type { DisplayMode, IblScene } from './constants';
 import { displayModeId, displayProgram, type IblProgramOf } from './programs';
 import { setSceneUniforms } from './scene';
@@ -23,9 +23,9 @@ export interface DisplayOptions {
   toneMapping: ToneMapping;
 }
 
-/** The canvas background: a THREE.Color (linear working space) for clears, sRGB values for the shader. */
-const background = new THREE.Color(BACKGROUND);
-const backgroundSrgb = background.getRGB({ r: 0, g: 0, b: 0 }, THREE.SRGBColorSpace);
+/** The canvas theme's background, as sRGB values for the shader (THREE.Color keeps the linear working space). */
+const background = new THREE.Color();
+const backgroundSrgb = { r: 0, g: 0, b: 0 };
 
 type Display = IblProgramOf<'display'>;
 
@@ -34,7 +34,12 @@ function setup(mode: DisplayMode, o: DisplayOptions): Display {
   const u = p.uniforms;
   u.uMode.value = displayModeId(mode);
   setSceneUniforms(u, o.scene, o.width, o.height);
+  const theme = canvasTheme();
+  background.set(theme.background).getRGB(backgroundSrgb, THREE.SRGBColorSpace);
   u.uBackground.value.set(backgroundSrgb.r, backgroundSrgb.g, backgroundSrgb.b);
+  theme.error.stops.forEach((c, i) => {
+    u.uRamp.value[i]!.set(c[0], c[1], c[2]);
+  });
   u.uExposure.value = o.exposure;
   u.uToneMapping.value = toneMappingId(o.toneMapping);
   return p;

@@ -6,6 +6,7 @@
  */
 import * as THREE from 'three';
 import type { Vec3 } from '../../brdf/index';
+import { canvasTheme } from '../core/canvasTheme';
 import { checkUniformsAfterRender } from '../core/uniforms';
 import { getMaterialProgram, setMaterialUniforms } from './programs';
 import type { DirectionalLight, MaterialUniforms } from './programs';
@@ -16,8 +17,6 @@ export const CAMERA_DISTANCE = 4.6;
 export const FOV_DEG = 30;
 /** Half the side of the plane surface (chosen to fill about the same area as the sphere). */
 export const PLANE_HALF_SIZE = 1.1;
-/** Canvas background (sRGB), dark so highlights read; text on it is never needed. */
-export const BACKGROUND = '#1c1e22';
 
 /** Direction (unit) at an azimuth about +y (0 = towards +z, the default camera) and an elevation. */
 export function directionFromAngles(azimuthDeg: number, elevationDeg: number): Vec3 {
@@ -74,9 +73,11 @@ export class MaterialView {
   private readonly mesh: THREE.Mesh;
   private variant: MaterialVariant | null = null;
   private uniforms: MaterialUniforms | null = null;
+  /** The backdrop: the canvas theme's background (src/gl/core/canvasTheme.ts), set at each draw. */
+  private readonly backdrop = new THREE.Color();
 
   constructor() {
-    this.scene.background = new THREE.Color(BACKGROUND);
+    this.scene.background = this.backdrop;
     this.mesh = new THREE.Mesh(sharedGeometry('sphere'));
     this.mesh.frustumCulled = false;
     checkUniformsAfterRender(this.mesh);
@@ -115,6 +116,7 @@ export class MaterialView {
     const mat = this.mesh.material as THREE.ShaderMaterial;
     setMaterialUniforms(mat, this.uniforms);
     mat.uniformsNeedUpdate = true;
+    this.backdrop.set(canvasTheme().background);
     renderer.render(this.scene, this.camera);
   }
 

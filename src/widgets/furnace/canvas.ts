@@ -4,8 +4,9 @@
  * value) and the selected sphere's outline. Positions come from the canvas layout
  * (src/gl/furnace/layout.ts), in percent, so they follow the canvas's CSS size.
  */
+import type { ReactiveControllerHost } from '@lit/reactive-element';
 import { canvasLayout, cellRect, chooseArrangement, type Arrangement, type CanvasLayout, type Rect } from '../../gl/furnace/layout';
-import { BACKGROUND } from '../../gl/material/view';
+import { followCanvasTheme } from '../base/canvas-theme';
 import { energy, fmtList, forEachSphere, type CellHit, type FurnaceReadout } from './readout';
 
 export interface CanvasElements {
@@ -25,8 +26,13 @@ export class FurnaceCanvas {
     private readonly els: CanvasElements,
     columns: number,
     rows: number,
+    host: ReactiveControllerHost,
   ) {
-    els.canvas.style.background = BACKGROUND;
+    // The canvas theme's background until the first picture (the picture's own is the same), and its label colour.
+    followCanvasTheme(host, (theme) => {
+      els.canvas.style.background = theme.background;
+      els.overlay.style.color = theme.label;
+    });
     this.layout = canvasLayout(columns, rows, this.arrangement);
   }
 

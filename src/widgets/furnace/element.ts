@@ -96,9 +96,10 @@ export class PbrFurnace extends PbrElement<FurnaceSchema> implements RenderClien
       { stage: q('.stage'), canvas: this.canvas, overlay: q('.overlay'), selection: q('.selection') },
       p.roughness.length,
       p.metallic.length,
+      this,
     );
     this.buildControls();
-    buildLegend(this.els.legend);
+    buildLegend(this.els.legend, this);
     const target = this.interactionTarget();
     installKeyboard(this.canvas, target);
     installPointer(this.canvas, target);

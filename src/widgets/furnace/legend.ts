@@ -3,14 +3,16 @@
  * scale (src/gl/furnace/heatmap.ts, the same stops the display shader uses) and its ticks.
  * Shown only while the view is the heat map.
  */
+import type { ReactiveControllerHost } from '@lit/reactive-element';
 import { heatGradientCss, heatTicks } from '../../gl/furnace/heatmap';
+import { followCanvasTheme } from '../base/canvas-theme';
 import type { FurnaceViewMode } from '../../gl/furnace/view';
 
-/** Fill the legend's box (once). */
-export function buildLegend(legend: HTMLElement): void {
+/** Fill the legend's box (once); its colour bar follows the page's canvas theme while `host` is on the page. */
+export function buildLegend(legend: HTMLElement, host: ReactiveControllerHost): void {
   const bar = document.createElement('div');
   bar.className = 'bar';
-  bar.style.background = heatGradientCss();
+  followCanvasTheme(host, (theme) => (bar.style.background = heatGradientCss(theme.heat)));
   const ticks = document.createElement('div');
   ticks.className = 'ticks';
   for (const t of heatTicks()) {

@@ -3,7 +3,9 @@
  * three.js, divided by a line the reader moves), the heat map of |split sum − ground truth| (or
  * three.js's) on one shared scale, the three images side by side, and the error table.
  */
+import type { ReactiveControllerHost } from '@lit/reactive-element';
 import { heatRampCss } from '../../gl/ibl/constants';
+import { followCanvasTheme } from '../base/canvas-theme';
 import type { ComparisonState } from '../../gl/ibl/comparison';
 import type { ImagePair } from '../../gl/ibl/display';
 import type { IblEngine } from '../../gl/ibl/engine';
@@ -51,7 +53,9 @@ export class CompareView {
       errorsCaption: q('.errors caption'),
       legendMax: q('.legend .max'),
     };
-    q('.legend .bar').style.background = heatRampCss();
+    const bar = q('.legend .bar');
+    // The shadow root's host is the <pbr-ibl> element, a Lit element.
+    followCanvasTheme(root.host as unknown as ReactiveControllerHost, (theme) => (bar.style.background = heatRampCss(theme.error)));
     for (const kind of COMPARISON_VIEWS) {
       views.add(kind, root.querySelector<HTMLCanvasElement>(`canvas[data-view="${kind}"]`)!, (k, f) => this.draw(k, f));
     }

@@ -10,7 +10,7 @@ import type { DisplayOptions } from '../../gl/ibl/display';
 import type { ChangeScope, IblEngine } from '../../gl/ibl/engine';
 import { compileWait, PRESENT_INTERVAL_MS } from '../../gl/core/gpuSteps';
 import { environmentInfo } from '../../gl/ibl/environmentList';
-import { BACKGROUND } from '../../gl/material/view';
+import { canvasTheme } from '../../gl/core/canvasTheme';
 import type { IblParams } from '../../state/ibl';
 import { RendererHandle } from '../base/renderer';
 import type { IblModules } from './modules';
@@ -181,6 +181,6 @@ export class IblViews {
 
 /** Before the engine module has loaded: the page background, through the shared renderer. */
 function renderBlank(renderer: WebGLRenderer): void {
-  renderer.setClearColor(BACKGROUND, 1);
+  renderer.setClearColor(canvasTheme().background, 1);
   renderer.clear(true, false, false);
 }

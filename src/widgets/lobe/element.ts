@@ -35,7 +35,7 @@ import type { ThetaInput } from './interaction';
 import { PolarLobeView } from './polar-view';
 import { legendElements, readoutHtml, type LobeElementReadout, type LobeViewState } from './readout';
 import { LOBE_TEMPLATE } from './template';
-import { Lobe3dView, key3dCss, type Lobe3dState } from './view3d';
+import { Lobe3dView, type Lobe3dState } from './view3d';
 import STYLES from './styles.css?inline';
 import { setHtml } from '../base/html';
 import { combinedSvg, rasterizeSvg, plotSvgs, type WidgetExports } from '../base/exports';
@@ -67,7 +67,7 @@ export class PbrLobe extends PbrElement<LobeSchema> {
   static override extraAttributes = ['compare', 'follow-pick', 'view'];
   static override template = LOBE_TEMPLATE;
   /** The shared rules, then plots.css, then the lobe's own (the cascade order it always had). */
-  static override styles = [WIDGET_STYLES, PLOT_STYLES, unsafeCSS(STYLES), unsafeCSS(key3dCss())];
+  static override styles = [WIDGET_STYLES, PLOT_STYLES, unsafeCSS(STYLES)];
 
   private readonly polarView: PolarLobeView;
   private readonly view3d: Lobe3dView;

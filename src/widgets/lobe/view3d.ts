@@ -15,8 +15,11 @@ import type { WebGLRenderer } from 'three';
 import type { ClientHandle, ContextState, PageRenderer, RenderClient } from '../../gl/core/renderer';
 import type { Lobe3dScene } from '../../gl/lobe3d/scene';
 import { RELEASE_DELAY_MS } from '../base/release';
-import { ARROW_COLOURS, DEFAULT_CAMERA, SURFACE_COLOR_MAP } from '../../gl/lobe3d/constants';
+import type { ReactiveControllerHost } from '@lit/reactive-element';
+import { DEFAULT_CAMERA } from '../../gl/lobe3d/constants';
+import type { CanvasTheme } from '../../gl/core/canvasTheme';
 import { colorMapCss } from '../../color/colorMaps';
+import { followCanvasTheme } from '../base/canvas-theme';
 import { buildLobeMesh, signedIncidenceAngle, type LobeMesh } from '../../plots/lobe3d';
 import { RAD_TO_DEG, type LobePlot } from '../../plots/lobe-plot';
 import { installOrbitKeys, installOrbitPointer, type OrbitTarget } from './interaction';
@@ -38,8 +41,8 @@ export interface Lobe3dState {
   rebuilds: number;
 }
 
-/** What the view needs of its element: the stats key it extends, and where the context's state goes. */
-export interface Lobe3dOwner {
+/** What the view needs of its element: the stats key it extends, where the context's state goes, and its lifecycle (the key follows the page's mode while connected). */
+export interface Lobe3dOwner extends ReactiveControllerHost {
   readonly renderId: string;
   contextStateChanged(state: ContextState): void;
   /** The reader (or a state link) turned the camera. */
@@ -87,6 +90,7 @@ export class Lobe3dView implements LobeView, RenderClient, OrbitTarget {
     private readonly owner: Lobe3dOwner,
   ) {
     this.canvas = host.querySelector('canvas')!;
+    followCanvasTheme(owner, (theme) => paintKey3d(host, theme));
     installOrbitPointer(this.canvas, this);
     installOrbitKeys(this.canvas, this);
   }
@@ -221,10 +225,13 @@ export class Lobe3dView implements LobeView, RenderClient, OrbitTarget {
   }
 }
 
-/** The 3D key's swatches, in the colours the scene draws (a stylesheet: no inline style in the markup). */
-export function key3dCss(): string {
+/** The 3D key's swatches, in the colours the scene draws in `theme` (CSSOM, no inline style in the markup). */
+function paintKey3d(host: HTMLElement, theme: CanvasTheme): void {
   const hex = (c: number) => `#${c.toString(16).padStart(6, '0')}`;
-  const { normal, view, mirror } = ARROW_COLOURS;
-  return `.key-normal { background: ${hex(normal)}; } .key-view { background: ${hex(view)}; } .key-mirror { background: ${hex(mirror)}; }
-.key-surface { background: ${colorMapCss(SURFACE_COLOR_MAP)}; }`;
+  const paint = (cls: string, background: string) => {
+    const swatch = host.querySelector<HTMLElement>(`.${cls}`);
+    if (swatch) swatch.style.background = background;
+  };
+  for (const k of ['normal', 'view', 'mirror'] as const) paint(`key-${k}`, hex(theme.arrows[k]));
+  paint('key-surface', colorMapCss(theme.surface));
 }

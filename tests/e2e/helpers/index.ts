@@ -1,4 +1,5 @@
 /** Shared helpers for the e2e specs: console capture, renderer stats, canvas pixels, contexts. */
+import { DEFAULT_CANVAS_THEME } from '../../../src/gl/core/canvasTheme';
 import { expect, type Page } from '@playwright/test';
 import { createRequire } from 'node:module';
 import type { RendererStats } from '../../../src/gl/core/renderer';
@@ -80,22 +81,26 @@ export interface PixelSummary {
 
 /** Read a widget's 2D canvas (inside its shadow root) and summarise it. */
 export async function canvasPixels(page: Page, widgetSelector: string): Promise<PixelSummary> {
-  return page.evaluate((sel) => {
-    const el = document.querySelector(sel);
-    const canvas = el?.shadowRoot?.querySelector('canvas');
-    if (!canvas) throw new Error(`no canvas in ${sel}`);
-    const ctx = canvas.getContext('2d')!;
-    const { data, width, height } = ctx.getImageData(0, 0, canvas.width, canvas.height);
-    // The widget background, #1c1e22 (src/gl/material/view.ts BACKGROUND).
-    const bg = [0x1c, 0x1e, 0x22];
-    let differ = 0;
-    let hash = 2166136261;
-    for (let i = 0; i < data.length; i += 4) {
-      if (Math.abs(data[i]! - bg[0]!) > 8 || Math.abs(data[i + 1]! - bg[1]!) > 8 || Math.abs(data[i + 2]! - bg[2]!) > 8) differ++;
-      for (let c = 0; c < 3; c++) hash = Math.imul(hash ^ data[i + c]!, 16777619); // FNV-1a over RGB
-    }
-    return { width, height, nonBackground: differ / (width * height), hash: hash >>> 0 };
-  }, widgetSelector);
+  return page.evaluate(
+    ([sel, background]) => {
+      const el = document.querySelector(sel);
+      const canvas = el?.shadowRoot?.querySelector('canvas');
+      if (!canvas) throw new Error(`no canvas in ${sel}`);
+      const ctx = canvas.getContext('2d')!;
+      const { data, width, height } = ctx.getImageData(0, 0, canvas.width, canvas.height);
+      // The canvas backdrop of the default mode (src/gl/core/canvasTheme.ts).
+      const n = Number.parseInt(background.slice(1), 16);
+      const bg = [(n >> 16) & 255, (n >> 8) & 255, n & 255];
+      let differ = 0;
+      let hash = 2166136261;
+      for (let i = 0; i < data.length; i += 4) {
+        if (Math.abs(data[i]! - bg[0]!) > 8 || Math.abs(data[i + 1]! - bg[1]!) > 8 || Math.abs(data[i + 2]! - bg[2]!) > 8) differ++;
+        for (let c = 0; c < 3; c++) hash = Math.imul(hash ^ data[i + c]!, 16777619); // FNV-1a over RGB
+      }
+      return { width, height, nonBackground: differ / (width * height), hash: hash >>> 0 };
+    },
+    [widgetSelector, DEFAULT_CANVAS_THEME.background] as const,
+  );
 }
 
 /**

@@ -21,7 +21,8 @@ import {
 } from '../../../../src/gl/furnace/layout';
 import { FURNACE_SCHEMA } from '../../../../src/state/furnace';
 import { check } from '../../../../src/state/schema';
-import { HEAT_STOPS, heatColour, heatPosition, heatTicks } from '../../../../src/gl/furnace/heatmap';
+import { INFERNO, INFERNO_PROJECTOR } from '../../../../src/color/colorMaps';
+import { HEAT_STOP_COUNT, heatColour, heatMap, heatPosition, heatTicks } from '../../../../src/gl/furnace/heatmap';
 
 describe('sphere pixels', () => {
   it('cells are odd, so the centre pixel sits on the sphere centre with n.v = 1', () => {
@@ -132,14 +133,19 @@ describe('heat map scale', () => {
     expect(heatPosition(1)).toBeCloseTo(1, 12);
     expect(heatPosition(0)).toBe(0);
     expect(heatPosition(-0.5)).toBeCloseTo(heatPosition(0.5), 12);
-    expect(heatColour(0)).toEqual(HEAT_STOPS[0]);
-    expect(heatColour(1)).toEqual(HEAT_STOPS[HEAT_STOPS.length - 1]);
+    const stops = heatMap().stops;
+    expect(stops).toHaveLength(HEAT_STOP_COUNT);
+    expect(heatColour(0)).toEqual(stops[0]);
+    expect(heatColour(1)).toEqual(stops[stops.length - 1]);
     expect(heatTicks().map((t) => t.label)).toEqual(['10⁻⁴', '10⁻³', '10⁻²', '10⁻¹', '1']);
   });
-  it('is monotonic in brightness (sum of sRGB channels), so more error never looks darker', () => {
+  it.each([
+    ['default', INFERNO],
+    ['projector', INFERNO_PROJECTOR],
+  ])('is monotonic in brightness (sum of sRGB channels) in the %s mode, so more error never looks darker', (_mode, map) => {
     let previous = -1;
     for (let t = 0; t <= 1; t += 1 / 64) {
-      const c = heatColour(t);
+      const c = heatColour(t, map);
       const b = c[0] + c[1] + c[2];
       expect(b).toBeGreaterThan(previous);
       previous = b;
