@@ -7,7 +7,7 @@
 import type { Material, Vec3 } from '../../brdf/index';
 import { alphaFromRoughness } from '../../brdf/index';
 import { NORMAL } from './check-inputs';
-import { albedoRule, viewDirection, weightedSum } from './check-quadrature';
+import { albedoRule, viewDirection } from './check-quadrature';
 import { ENERGY_TABLE_MIN_NDOTV, ENERGY_TABLE_SIZE, energyTableNdotV } from './energy-lookup';
 import type { ShaderFileSet } from '../core/shaderLoader';
 import { type BrdfSample, PlaygroundProbe, type ProbeEvaluator } from './probe';
@@ -17,19 +17,29 @@ export function energyProbe(gl: WebGL2RenderingContext, files: ShaderFileSet): P
   return new PlaygroundProbe(gl, files);
 }
 
-/** The rule's samples for one material: per node, where its samples start and their weights. */
-function tableSamples(material: Material): { samples: BrdfSample[]; nodes: { from: number; weights: number[] }[] } {
-  const samples: BrdfSample[] = [];
-  const nodes: { from: number; weights: number[] }[] = [];
-  const alpha = alphaFromRoughness(material.roughness);
+/** The albedo rule at every table node, for one lobe width (alpha): light directions and weights. */
+type TableRules = { l: Vec3[]; w: number[] }[];
+
+/** Rules of the last few lobe widths (a roughness slider moved back and forth costs nothing the second time). */
+const rulesByAlpha = new Map<number, TableRules>();
+const RULES_KEPT = 4;
+
+/** The next task: the rules are built a node at a time, so no one task holds the page for long. */
+const nextTask = () => new Promise<void>((resolve) => setTimeout(resolve, 0));
+
+/** The rules at every node for alpha, built a node per task (a few to 100 ms each on SwiftShader's CPU here), or from the cache. */
+async function tableRules(alpha: number): Promise<TableRules> {
+  const hit = rulesByAlpha.get(alpha);
+  if (hit) return hit;
+  const rules: TableRules = [];
   for (let k = 0; k < ENERGY_TABLE_SIZE; k++) {
-    const mu = Math.max(energyTableNdotV(k), ENERGY_TABLE_MIN_NDOTV);
-    const rule = albedoRule(mu, alpha);
-    const v = viewDirection(mu);
-    nodes.push({ from: samples.length, weights: rule.map((r) => r.w) });
-    for (const { l } of rule) samples.push({ material, n: NORMAL, v, l });
+    const rule = albedoRule(Math.max(energyTableNdotV(k), ENERGY_TABLE_MIN_NDOTV), alpha);
+    rules.push({ l: rule.map((r) => r.l), w: rule.map((r) => r.w) });
+    await nextTask();
   }
-  return { samples, nodes };
+  if (rulesByAlpha.size >= RULES_KEPT) rulesByAlpha.delete(rulesByAlpha.keys().next().value!);
+  rulesByAlpha.set(alpha, rules);
+  return rules;
 }
 
 /**
@@ -37,19 +47,22 @@ function tableSamples(material: Material): { samples: BrdfSample[]; nodes: { fro
  * at each node. NaN where the BRDF is not finite at some sample (the NaN overlay marks those).
  */
 export async function energyTable(evaluator: ProbeEvaluator, material: Material): Promise<Float32Array> {
-  const { samples, nodes } = tableSamples(material);
+  const rules = await tableRules(alphaFromRoughness(material.roughness));
+  const samples: BrdfSample[] = [];
+  rules.forEach(({ l }, k) => {
+    const v = viewDirection(Math.max(energyTableNdotV(k), ENERGY_TABLE_MIN_NDOTV));
+    for (const lk of l) samples.push({ material, n: NORMAL, v, l: lk });
+  });
   const values = await evaluator.brdf(samples);
   const table = new Float32Array(ENERGY_TABLE_SIZE);
-  nodes.forEach(({ from, weights }, k) => {
-    const channel = (c: number) =>
-      weightedSum(
-        weights.map((_, i) => {
-          const f = values[from + i]!;
-          return f.diffuse[c]! + f.specular[c]!;
-        }),
-        weights,
-      );
-    const E: Vec3 = [channel(0), channel(1), channel(2)];
+  let from = 0;
+  rules.forEach(({ w }, k) => {
+    const E = [0, 0, 0];
+    for (let i = 0; i < w.length; i++) {
+      const f = values[from + i]!;
+      for (let c = 0; c < 3; c++) E[c]! += (f.diffuse[c]! + f.specular[c]!) * w[i]!;
+    }
+    from += w.length;
     table[k] = E.some(Number.isNaN) ? Number.NaN : Math.max(...E);
   });
   return table;
