@@ -22,6 +22,12 @@ async function readout(page: Page, sel: string): Promise<PlaygroundReadout> {
   return page.evaluate((s) => JSON.parse(JSON.stringify((document.querySelector(s) as unknown as { readout: unknown }).readout)), sel);
 }
 
+/** In the page: the picture of a text typed after the last keystroke has been drawn. */
+function pictureAfterKey(): boolean {
+  const r = (document.querySelector('#pg') as unknown as { readout: PlaygroundReadout }).readout;
+  return r.timings.pictureAt > (window as unknown as { __keyAt: number }).__keyAt;
+}
+
 const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)] ?? Number.NaN;
 
 test('playground benchmark: keystroke to picture, check run, long tasks while typing', async ({ page }) => {
@@ -47,18 +53,13 @@ test('playground benchmark: keystroke to picture, check run, long tasks while ty
   await content.click();
   await page.keyboard.press('Control+End');
   await page.keyboard.type('\n// ');
+  await page.waitForFunction(pictureAfterKey, null, { timeout: 120_000 });
   for (let i = 0; i < KEYSTROKES; i++) {
-    const before = (await readout(page, '#pg')).compiles;
     await page.waitForTimeout(COMPILE_DEBOUNCE_MS * 2);
     await page.keyboard.type(String(i % 10));
-    await page.waitForFunction(
-      (n) => {
-        const r = (document.querySelector('#pg') as unknown as { readout: PlaygroundReadout }).readout;
-        return r.compiles > n && r.timings.pictureAt > 0;
-      },
-      before,
-      { timeout: 120_000 },
-    );
+    // The picture of this keystroke's text: drawn after the key (a count of compiles could be met by the
+    // previous keystroke's compile, still warming its program when this key is typed).
+    await page.waitForFunction(pictureAfterKey, null, { timeout: 120_000 });
     await page.evaluate(() => window.__pbrRenderer!.idle());
     const r = await readout(page, '#pg');
     const keyAt = await page.evaluate(() => (window as unknown as { __keyAt: number }).__keyAt);
