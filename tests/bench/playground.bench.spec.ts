@@ -121,7 +121,7 @@ test('playground benchmark: keystroke to picture, check run, long tasks while ty
       `| of which debounce | ${COMPILE_DEBOUNCE_MS} |`,
       `| driver compile and link (reader's text) | ${m.driverMs.toFixed(0)} |`,
       `| three.js program build | ${m.threeMs.toFixed(0)} |`,
-      `| warm-up draw on one pixel, waited for without blocking (SwiftShader builds the pipeline) | ${m.warmMs.toFixed(0)} |`,
+      `| warm-up draw of the new program, waited for with a fence (SwiftShader builds its pipeline) | ${m.warmMs.toFixed(0)} |`,
       `| draw (two spheres, composite, read-back) | ${m.drawMs.toFixed(0)} |`,
       `| one check run (fresnel-schlick) | ${checksMs.toFixed(0)} |`,
       '',
