@@ -13,6 +13,7 @@
 // corner at uPanelTopLeft, cells uCellPx wide, uPitch apart (the gaps and label strips between
 // them are left to the clear colour).
 #include "color/toneMapping.glsl"
+#include "color/colorMap.glsl"
 
 uniform highp sampler2D uSource;   // running sum (truth) or radiance (fast)
 uniform float uScale;              // 1 / sample count for the truth, 1 for the fast path
@@ -30,11 +31,7 @@ uniform float uRadiance;           // the environment, seen around the spheres
 
 layout(location = 0) out highp vec4 outColor;
 
-vec3 heatColour(float t) {
-  float x = clamp(t, 0.0, 1.0) * float(FURNACE_HEAT_STOPS - 1);
-  int i = min(FURNACE_HEAT_STOPS - 2, int(floor(x)));
-  return mix(uStops[i], uStops[i + 1], x - float(i));
-}
+DEFINE_COLOR_MAP(heatColour, uStops, FURNACE_HEAT_STOPS)
 
 // The sphere's radiance at a continuous target coordinate within a cell (pixel centres at k + 0.5).
 vec3 fetchSphere(ivec2 cellOrigin, vec2 texel) {

@@ -10,6 +10,7 @@
 #include "ibl/sh9.glsl"
 #include "ibl/scene.glsl"
 #include "color/toneMapping.glsl"
+#include "color/colorMap.glsl"
 
 uniform int uMode;
 uniform vec3 uBackground;       // sRGB, already display-encoded
@@ -36,11 +37,7 @@ vec3 display(vec3 radiance) {
   return encodeSRGB(toneMap(max(radiance, 0.0) * exp2(uExposure), uToneMapping));
 }
 
-vec3 ramp(float x) {
-  float p = clamp(x, 0.0, 1.0) * float(DISPLAY_RAMP_STOPS - 1);
-  int i = min(DISPLAY_RAMP_STOPS - 2, int(floor(p)));
-  return mix(uRamp[i], uRamp[i + 1], p - float(i));
-}
+DEFINE_COLOR_MAP(ramp, uRamp, DISPLAY_RAMP_STOPS)
 
 void main() {
 #ifdef DISPLAY_ONLY

@@ -6,9 +6,11 @@
 //   reflects more than arrives -> yellow stripes over the picture: the directional
 //   albedo E(n.v) of the reader's BRDF at the pixel's n.v (uEnergyTable, from
 //   src/gl/playground/energy-table.ts; the sphere's alpha is 1 + n.v) above uEnergyLimit.
-// The difference: |yours - reference| summed over the channels, in false colour (black, blue,
-// green, yellow, red at uDifferenceScale), the scale shown beside the picture.
+// The difference: |yours - reference| summed over the channels, in the canvas theme's error map
+// (uRamp, src/gl/core/canvasTheme.ts; the top at uDifferenceScale), the scale shown beside the
+// picture. Off the spheres: the theme's backdrop (uBackground).
 #include "color/toneMapping.glsl"
+#include "color/colorMap.glsl"
 
 uniform sampler2D uYours;
 uniform sampler2D uReference;
@@ -21,10 +23,11 @@ uniform float uDifferenceScale; // the difference that reaches the top of the fa
 uniform highp sampler2D uEnergyTable; // ENERGY_TABLE_SIZE x 1, red: E of the largest channel at node k
 uniform int uEnergyReady;       // 1: the table belongs to the reader's current program and sliders
 uniform float uEnergyLimit;     // ENERGY_GAIN_LIMIT (src/gl/playground/energy-lookup.ts)
+uniform vec3 uBackground;       // sRGB: the canvas theme's backdrop
+uniform vec3 uRamp[DISPLAY_RAMP_STOPS]; // sRGB: the canvas theme's error map, low to high
 
 layout(location = 0) out highp vec4 outColor;
 
-const vec3 BACKGROUND_SRGB = vec3(0.11, 0.118, 0.133); // #1c1e22, the material widget's background
 const vec3 MARK_NONFINITE = vec3(1.0, 0.0, 1.0);
 const vec3 MARK_NEGATIVE = vec3(0.0, 1.0, 1.0);
 const vec3 MARK_ENERGY = vec3(1.0, 0.86, 0.0);
@@ -53,13 +56,8 @@ vec3 markEnergy(vec3 picture) {
   return mod(band, 2.0) < 1.0 ? MARK_ENERGY : picture;
 }
 
-// Black -> blue -> green -> yellow -> red over [0, 1].
-vec3 falseColour(float x) {
-  float t = clamp(x, 0.0, 1.0) * 4.0;
-  vec3 stops[5] = vec3[5](vec3(0.0), vec3(0.1, 0.2, 1.0), vec3(0.1, 0.85, 0.25), vec3(1.0, 0.9, 0.1), vec3(1.0, 0.15, 0.1));
-  int i = int(min(floor(t), 3.0));
-  return mix(stops[i], stops[i + 1], t - float(i));
-}
+// |yours - reference| / uDifferenceScale in the theme's error map (the IBL comparisons' too).
+DEFINE_COLOR_MAP(falseColour, uRamp, DISPLAY_RAMP_STOPS)
 
 void main() {
   float half_ = floor(uSize.x * 0.5);
@@ -69,7 +67,7 @@ void main() {
   vec4 reference = texture(uReference, uv);
   vec4 here = left ? yours : reference;
   if (here.a < 0.5) {
-    outColor = vec4(BACKGROUND_SRGB, 1.0);
+    outColor = vec4(uBackground, 1.0);
     return;
   }
   if (left) {

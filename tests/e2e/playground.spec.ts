@@ -7,6 +7,7 @@
  */
 import { expect, type Page, test } from '@playwright/test';
 import type { PlaygroundReadout } from '../../src/widgets/playground/element.ts';
+import { ERROR_RAMP, sampleColorMap } from '../../src/color/colorMaps';
 import { decodeLink } from '../../src/state/link';
 import { fragmentState } from '../../src/site/page-links';
 import { canvasPixels, captureConsole, contextCounts, countContexts, expectRendered, seriousAxeViolations, stats, waitIdle } from './helpers';
@@ -170,7 +171,7 @@ test.describe('<pbr-playground>', () => {
     }
   });
 
-  test('the difference view: black where yours equals the reference, coloured where it does not, with its scale', async ({ page }) => {
+  test('the difference view: the bottom of the map where yours equals the reference, coloured where it does not, with its scale', async ({ page }) => {
     /** RGB at the centre of the right-hand sphere (3/4 across, half way down), and the brightest channel of the right half. */
     const right = () =>
       page.evaluate(() => {
@@ -185,14 +186,21 @@ test.describe('<pbr-playground>', () => {
     await page.evaluate(() => ((document.querySelector('#pg') as unknown as { compare: string }).compare = 'difference'));
     await waitIdle(page);
     await expect(page.locator('#pg').locator('.scale')).toBeVisible();
-    // The library's own text: the difference is exactly 0, the bottom of the scale, black (not the #1c1e22 backdrop).
-    expect((await right()).centre).toEqual([0, 0, 0]);
+    // The library's own text: the difference is exactly 0, the bottom of the error map (not the backdrop).
+    expect((await right()).centre).toEqual(ERROR_RAMP.stops[0]!.map((c) => Math.round(c * 255)));
     const r = await compileText(page, [...D_GGX_LINES.slice(0, 4), '  return 4.0 * k * k * INV_PI;', '}'].join('\n'));
     expect(r.measures!.maxDifference).toBeGreaterThan(0);
     await waitIdle(page);
-    // The scale is fitted to the largest difference: its pixels reach the top colours (red is 255).
-    expect((await right()).brightest).toBeGreaterThan(200);
+    // The scale is fitted to the largest difference: the next of its steps (about 3x apart) above
+    // it, so that pixel sits in the top two thirds of the map and is drawn in the map's colour there.
     await expect(page.locator('#pg').locator('.scale-text')).toContainText('0 to');
+    const scale = Number((await page.locator('#pg').locator('.scale-text').textContent())!.match(/0 to ([\d.e-]+)/)![1]);
+    const t = r.measures!.maxDifference / scale;
+    expect(t).toBeGreaterThan(0.3);
+    expect(t).toBeLessThanOrEqual(1);
+    // The brightest channel of the half is at least the map's at t (3 levels: 8-bit rounding of the stops and the sum's float32).
+    const atT = Math.max(...sampleColorMap(ERROR_RAMP, t).map((c) => c * 255));
+    expect((await right()).brightest).toBeGreaterThanOrEqual(atT - 3);
   });
 
   test('a bad annotation is a note at its line and makes no control', async ({ page }) => {

@@ -252,6 +252,21 @@ test('a page opened in projector mode draws its pictures in it from the first fr
   await expectTheme(page, PROJECTOR_CANVAS_THEME);
 });
 
+test('the playground draws in projector colours too: backdrop and difference scale', async ({ page }) => {
+  test.setTimeout(120_000);
+  await page.goto('/playground.html?projector');
+  await waitIdle(page);
+  const seen = await page.evaluate(() => {
+    const root = document.querySelector('pbr-playground')!.shadowRoot!;
+    const corner = [...root.querySelector('canvas')!.getContext('2d')!.getImageData(1, 1, 1, 1).data.slice(0, 3)];
+    const bar = getComputedStyle(root.querySelector('.scale-bar')!).backgroundImage;
+    return { corner, bar: [...bar.matchAll(/rgb\((\d+),? (\d+),? (\d+)\)/g)].map((m) => [1, 2, 3].map((i) => Number(m[i]))) };
+  });
+  const want = bytes(PROJECTOR_CANVAS_THEME.background);
+  for (let i = 0; i < 3; i++) expect(Math.abs(seen.corner[i]! - want[i]!)).toBeLessThanOrEqual(1);
+  expect(seen.bar).toEqual(stopBytes(PROJECTOR_CANVAS_THEME.error));
+});
+
 test('a remembered projector mode is set before the first frame of the page (no flash of the default look)', async ({ page }) => {
   await page.addInitScript(() => {
     localStorage.setItem('pbr-lab:mode', 'projector');

@@ -15,7 +15,10 @@ import { drawFullscreen } from '../core/fullscreenPass';
 import { createProgram, programCache } from '../core/programs';
 import { floatDataTexture, floatTarget } from '../core/targets';
 import { toneMappingId, type ToneMapping } from '../core/toneMapping';
-import { defineUniforms, float, int, texture, vec2, vec3 } from '../core/uniforms';
+import { defineUniforms, float, int, texture, vec2, vec3, vec3Array } from '../core/uniforms';
+import { canvasTheme } from '../core/canvasTheme';
+import { ERROR_RAMP } from '../../color/colorMaps';
+import { hexToSrgb } from '../../color/srgb';
 import { buildShader } from '../core/shaderLoader';
 import { CAMERA_DISTANCE, directionFromAngles, FOV_DEG } from '../material/view';
 import { type MaterialVariant, variantKey } from '../material/variants';
@@ -44,6 +47,8 @@ const COMPOSITE_UNIFORMS = defineUniforms({
   uEnergyTable: texture(),
   uEnergyReady: int(0),
   uEnergyLimit: float(ENERGY_GAIN_LIMIT),
+  uBackground: vec3(),
+  uRamp: vec3Array(ERROR_RAMP.stops.length), // DISPLAY_RAMP_STOPS; every mode's error map has as many
 });
 
 /** A value of one of the reader's own uniforms (an annotated slider, colour or toggle). */
@@ -185,6 +190,7 @@ export class PlaygroundView {
     this.renderSphere(renderer, this.reader ?? reference, targets.yours, v);
     this.renderSphere(renderer, reference, targets.reference, v);
     const composite = compositeMaterial();
+    const theme = canvasTheme();
     COMPOSITE_UNIFORMS.set(COMPOSITE_UNIFORMS.of(composite), {
       uYours: targets.yours.texture,
       uReference: targets.reference.texture,
@@ -196,6 +202,8 @@ export class PlaygroundView {
       uDifferenceScale: v.differenceScale,
       uEnergyTable: this.energy?.texture ?? null,
       uEnergyReady: this.energy ? 1 : 0,
+      uBackground: hexToSrgb(theme.background),
+      uRamp: theme.error.stops,
     });
     composite.uniformsNeedUpdate = true;
     drawFullscreen(renderer, composite, { target: null });

@@ -22,6 +22,7 @@
  *   `pbr-compile` event (bubbles, composed) fires after each compile, `pbr-checks` after each
  *   check run.
  */
+import { paintInCanvasTheme } from './theme';
 import type { WebGLRenderer } from 'three';
 import * as THREE from 'three';
 import { hexToLinear } from '../../color/srgb';
@@ -240,6 +241,7 @@ export class PbrPlayground extends PbrElement<PlaygroundSchema> implements Rende
     q('.reset').addEventListener('click', () => this.reset());
     q('.diff').addEventListener('click', (e) => this.toggleDiff(e.currentTarget as HTMLButtonElement));
     this.els.nextHint.addEventListener('click', () => this.showNextHint());
+    paintInCanvasTheme(this, this.canvas, q('.scale-bar'));
     this.view.setReader(null, variantForReader([]));
     this.applyToView();
     this.buildControls();
