@@ -40,6 +40,7 @@ import { EnvironmentView } from './environment-view';
 import { installIrradianceToggle, installLutCursor, installPicking, installSplitLine } from './interaction';
 import { LutView } from './lut-view';
 import { MipsView } from './mips-view';
+import { foldWhenNarrow } from './narrow';
 import { loadModules } from './modules';
 import { buildIblPanel } from './panel';
 import { PickPanel, type Pixel } from './pick';
@@ -117,6 +118,7 @@ export class PbrIbl extends PbrElement<IblSchema> {
     );
     installLutCursor(this.lutView.canvas, this.lutView);
     installIrradianceToggle(this.root, this.environmentView.irradianceView, (view) => this.environmentView.showIrradiance(view));
+    foldWhenNarrow(this, this.root.querySelector<HTMLDetailsElement>('details.pipeline')!);
     this.renderAll();
   }
 
