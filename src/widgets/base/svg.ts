@@ -28,3 +28,17 @@ export function svgPoint(svg: SVGSVGElement, clientX: number, clientY: number): 
   const p = new DOMPoint(clientX, clientY).matrixTransform(ctm.inverse());
   return { x: p.x, y: p.y };
 }
+
+/** Width of a glyph as a fraction of its font size, where a text cannot be measured. */
+const GLYPH_WIDTH_EM = 0.62;
+
+/**
+ * An SVG text's box in viewBox units: measured when it is laid out, else estimated from its
+ * font size (a hidden plot measures 0; it is drawn again when shown).
+ */
+export function svgTextSize(text: SVGTextElement): { width: number; height: number } {
+  const box = text.getBBox?.();
+  if (box && box.width > 0) return { width: box.width, height: box.height };
+  const em = Number.parseFloat(getComputedStyle(text).fontSize) || 12;
+  return { width: GLYPH_WIDTH_EM * em * (text.textContent ?? '').length, height: 1.2 * em };
+}

@@ -5,26 +5,12 @@
  */
 import { energyKeys, nearestNode, ENERGY_GEOMETRIES, type EnergyCurveKey, type EnergyPoint } from '../../plots/energy';
 import { ENERGY_FRAME, bandPath, linePath, xyScales, type XYScales } from '../../plots/cartesian';
-import { setAttrs, svgEl, svgText } from '../base/svg';
+import { setAttrs, svgEl, svgText, svgTextSize } from '../base/svg';
 import { installCursor, type CursorMove } from './interaction';
 import { curveClass } from './legend';
 import { coincidentNote, cursorDescription, cursorValuesText, curveName, keyId, valueTableHtml, type CursorReadout, type PanelId } from './readout';
 import { setHtml } from '../base/html';
 import { placeLostLabel, type Polyline } from './lost-label';
-
-/** Width of a glyph of the label as a fraction of its font size, where it cannot be measured. */
-const GLYPH_WIDTH_EM = 0.62;
-
-/**
- * The label's box in viewBox units: measured when the plot is laid out, else estimated from its
- * font size (a hidden panel measures 0; it is drawn again when shown).
- */
-function labelSize(label: SVGTextElement): { width: number; height: number } {
-  const box = label.getBBox?.();
-  if (box && box.width > 0) return { width: box.width, height: box.height };
-  const em = Number.parseFloat(getComputedStyle(label).fontSize) || 12;
-  return { width: GLYPH_WIDTH_EM * em * (label.textContent ?? '').length, height: 1.2 * em };
-}
 
 /** What differs between the two plots. */
 export interface PanelView {
@@ -271,7 +257,7 @@ export class EnergyPanel {
       ]);
     }
     const at = placeLostLabel({
-      size: labelSize(label),
+      size: svgTextSize(label),
       band: toView(band),
       top: s.y(1),
       obstacles,

@@ -34,7 +34,7 @@ import { widgetStyles } from '../base/styles';
 import { copyCanvas, type WidgetExports } from '../base/exports';
 import { toCsv } from '../../plots/csv';
 import { furnaceCsv } from './csv';
-import { FurnaceCanvas } from './canvas';
+import { FurnaceCanvas, type CanvasElements } from './canvas';
 import { installKeyboard, installPointer, type InteractionTarget } from './interaction';
 import { buildLegend, showLegend } from './legend';
 import { renderNumbers } from './numbers';
@@ -92,12 +92,8 @@ export class PbrFurnace extends PbrElement<FurnaceSchema> implements RenderClien
       pick: q('.pick'),
     };
     const p = this.store.values;
-    this.picture = new FurnaceCanvas(
-      { stage: q('.stage'), canvas: this.canvas, overlay: q('.overlay'), selection: q('.selection') },
-      p.roughness.length,
-      p.metallic.length,
-      this,
-    );
+    const stage: CanvasElements = { stage: q('.stage'), canvas: this.canvas, overlay: q('.overlay'), selection: q('.selection') };
+    this.picture = new FurnaceCanvas(stage, p.roughness.length, p.metallic.length, this);
     this.buildControls();
     buildLegend(this.els.legend, this);
     const target = this.interactionTarget();
